@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(zmpkit VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "ZMP analysis of biped walking experiments")
+
+# Options default to on only when zmpkit is the top-level project, so a parent project that
+# vendors zmpkit does not build our tests and benchmarks.
+option(ZMPKIT_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(ZMPKIT_BUILD_BENCH "Build the benchmarks under bench/" ${PROJECT_IS_TOP_LEVEL})
+option(ZMPKIT_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
+option(ZMPKIT_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+option(BUILD_SHARED_LIBS "Build zmpkit's libraries as shared libraries" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(cmake/ZmpkitTargets.cmake)
+
+# Every dependency is a Debian package installed by scripts/setup.sh: nothing is downloaded here.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_subdirectory(lib)
+add_subdirectory(cli)
+add_subdirectory(samples)
+
+if(ZMPKIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ZMPKIT_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
+if(ZMPKIT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/ZmpkitInstall.cmake)

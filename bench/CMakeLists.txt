@@ -1,0 +1,12 @@
+# Benchmarks (Google Benchmark). Results and how to reproduce them: bench/RESULTS.md.
+find_package(benchmark REQUIRED)
+
+add_executable(kinematics_bench kinematics_bench.cpp)
+target_link_libraries(kinematics_bench PRIVATE zmpkit::core benchmark::benchmark)
+target_compile_definitions(kinematics_bench PRIVATE
+  ZMPKIT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  ZMPKIT_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+
+# Import: delimited text through a manifest (issue #4). `import_bench --rss` measures peak memory.
+add_executable(import_bench import_bench.cpp)
+target_link_libraries(import_bench PRIVATE zmpkit::core benchmark::benchmark fmt::fmt)

@@ -1,0 +1,13 @@
+# The zmpkit command line: thin verbs over zmpkit::core.
+add_executable(zmpkit_cli
+  main.cpp
+  exit_codes.cpp
+  model_info.cpp
+  info.cpp export.cpp  # zmpkit info / export (importers)
+  simulate.cpp  # zmpkit simulate (samples/sim)
+)
+set_target_properties(zmpkit_cli PROPERTIES OUTPUT_NAME zmpkit)
+target_include_directories(zmpkit_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(zmpkit_cli PRIVATE ZMPKIT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(zmpkit_cli PRIVATE zmpkit::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(zmpkit_cli PRIVATE zmpkit_sim)  # zmpkit simulate

@@ -1,0 +1,125 @@
+// `zmpkit info TRIAL [--json]`: what an import read, file by file (rows read and dropped and why,
+// values masked, time span, rate, gaps, channels), the resamplings onto the time base, and the
+// inputs it could not map. Also registers `zmpkit export` (export.cpp).
+
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "exit_codes.h"
+#include "verbs.h"
+#include "zmpkit/io/importer.h"
+#include "zmpkit/model/robot_model.h"
+
+namespace zmpkit::cli {
+
+void RegisterExportVerb(CLI::App& app, VerbRunner& runner);  // export.cpp
+
+namespace {
+
+struct InfoOptions {
+  std::string path;
+  std::string format;
+  std::string model;
+  bool json{false};
+};
+
+nlohmann::json ReportJson(const ImportReport& report, const Trial& trial) {
+  nlohmann::json files = nlohmann::json::array();
+  for (const FileReport& f : report.files) {
+    nlohmann::json gaps = nlohmann::json::array();
+    for (const TimeGap& g : f.gaps) gaps.push_back({{"t_before", g.t_before}, {"t_after", g.t_after}, {"line", g.line}});
+    files.push_back({{"path", f.path},
+                     {"format", f.format},
+                     {"lines", f.lines},
+                     {"rows_read", f.rows_read},
+                     {"rows_kept", f.rows_kept},
+                     {"rows_dropped", f.rows_dropped},
+                     {"rows_dropped_total", f.dropped_total()},
+                     {"values_masked", f.values_masked},
+                     {"columns", f.columns},
+                     {"t_first", f.t_first},
+                     {"t_last", f.t_last},
+                     {"rate_hz", f.rate_hz},
+                     {"gaps", gaps},
+                     {"channels", f.channels}});
+  }
+  nlohmann::json resamplings = nlohmann::json::array();
+  for (const Resampling& r : report.resamplings) {
+    resamplings.push_back({{"channel", r.channel}, {"from", r.from}, {"method", r.method}, {"masked", r.masked}});
+  }
+  nlohmann::json channels = nlohmann::json::array();
+  for (const Channel& c : trial.channels()) {
+    channels.push_back({{"role", ToString(c.key.role)},
+                        {"qualifier", c.key.qualifier},
+                        {"frame", c.frame},
+                        {"source", c.source},
+                        {"components", c.series.component_names()},
+                        {"masked", c.series.masked_count()}});
+  }
+  return {{"trial", report.trial_path},
+          {"name", trial.name()},
+          {"format", report.format},
+          {"samples", trial.size()},
+          {"t_first", trial.size() ? trial.time().t.front() : 0.0},
+          {"t_last", trial.size() ? trial.time().t.back() : 0.0},
+          {"model", trial.model() ? trial.model()->name : ""},
+          {"files", files},
+          {"resamplings", resamplings},
+          {"channels", channels},
+          {"unknown", report.unknown},
+          {"notes", report.notes}};
+}
+
+// The trial's channels as imported (after resampling onto the time base), each with its masked
+// count, as the JSON's "channels" gives them.
+std::string DescribeChannels(const Trial& trial) {
+  std::string out = fmt::format("trial '{}': {} samples, {} channels\n", trial.name(), trial.size(), trial.channels().size());
+  for (const Channel& c : trial.channels()) {
+    const std::size_t values = c.series.size() * c.series.components();
+    out += fmt::format("  {}{}{}: {} component{}, {} of {} values masked{}{}\n", ToString(c.key.role),
+                       c.key.qualifier.empty() ? "" : ":", c.key.qualifier, c.series.components(),
+                       c.series.components() == 1 ? "" : "s", c.series.masked_count(), values,
+                       c.frame.empty() ? "" : ", frame " + c.frame, c.source.empty() ? "" : ", from " + c.source);
+  }
+  return out;
+}
+
+}  // namespace
+
+/// Imports a trial for a verb; prints diagnostics; nullopt means "exit with kBadInput".
+std::optional<ImportedTrial> ImportForCli(const std::string& path, const std::string& format, const std::string& model) {
+  CollectingSink sink;
+  ImportOptions options;
+  options.format = format;
+  options.model = model;
+  std::optional<ImportedTrial> imported = ImportTrial(path, options, sink);
+  PrintDiagnostics(sink);
+  return imported;
+}
+
+void RegisterIoVerbs(CLI::App& app, VerbRunner& runner) {
+  auto options = std::make_shared<InfoOptions>();
+  CLI::App* info = app.add_subcommand("info", "Import a trial and summarize what was read, per file");
+  info->add_option("TRIAL", options->path, "A trial: a folder with trial.yaml, a manifest, or a log file / base name")->required();
+  info->add_flag("--json", options->json, "Print the summary as JSON on stdout");
+  info->add_option("--format", options->format, "Force an importer (zmpkit_csv, delimited, hrpsys_seqplay, hrpsys_datalogger, openhrp_log, grxui_csv)");
+  info->add_option("--model", options->model, "A robot model for joint and sensor names");
+  info->callback([options, &runner] {
+    runner = [options] {
+      std::optional<ImportedTrial> imported = ImportForCli(options->path, options->format, options->model);
+      if (!imported) return static_cast<int>(kBadInput);
+      if (options->json) {
+        fmt::print("{}\n", ReportJson(imported->report, imported->trial).dump(2));
+      } else {
+        fmt::print("{}", DescribeReport(imported->report));
+        fmt::print("{}", DescribeChannels(imported->trial));
+      }
+      return static_cast<int>(kSuccess);
+    };
+  });
+  RegisterExportVerb(app, runner);
+}
+
+}  // namespace zmpkit::cli

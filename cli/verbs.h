@@ -1,0 +1,17 @@
+#pragma once
+// Each verb registers its subcommand on the app and returns the function that runs it.
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace zmpkit::cli {
+
+using VerbRunner = std::function<int()>;
+
+/// `zmpkit model ...`: inspect robot models.
+void RegisterModelVerbs(CLI::App& app, VerbRunner& runner);
+void RegisterIoVerbs(CLI::App& app, VerbRunner& runner);  ///< `zmpkit info`, `zmpkit export` (info.cpp)
+void RegisterSimulateVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit simulate` (simulate.cpp, samples/sim)
+
+}  // namespace zmpkit::cli

@@ -1,0 +1,52 @@
+# zmpkit::core: the whole toolkit as a library (core data model, robot models, and later the
+# importers and analyses). It never prints, exits or opens a window.
+
+# tinyxml2 (libtinyxml2-dev) gives the URDF/MJCF loaders line numbers and the rsdf sole reader.
+find_package(tinyxml2 CONFIG REQUIRED)
+
+add_library(zmpkit_core)
+add_library(zmpkit::core ALIAS zmpkit_core)
+set_target_properties(zmpkit_core PROPERTIES OUTPUT_NAME zmpkit_core EXPORT_NAME core
+                                             VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+target_sources(zmpkit_core PRIVATE
+  # core/: series, masks, diagnostics, units, frames, the trial
+  core/assert.cpp
+  core/diagnostics.cpp
+  core/frames.cpp
+  core/series.cpp
+  core/trial.cpp
+  core/units.cpp
+  # model/: the robot model, kinematics, and the loaders
+  model/robot_model.cpp
+  model/kinematics.cpp
+  model/sole_geometry.cpp
+  model/loader.cpp
+  # model/: OpenHRP VRML97
+  model/vrml_loader.cpp
+  model/vrml/ast.cpp
+  model/vrml/builder.cpp
+  model/vrml/document_loader.cpp
+  model/vrml/feet.cpp
+  model/vrml/fields.cpp
+  model/vrml/lexer.cpp
+  model/vrml/node_types.cpp
+  model/vrml/parser.cpp
+  model/vrml/shapes.cpp
+  model/vrml/text.cpp
+  # model/: URDF (urdfdom) and MJCF (MuJoCo's compiler)
+  model/urdf_loader.cpp
+  model/mjcf_loader.cpp
+  model/urdf/console_capture.cpp
+  model/urdf/sole_support.cpp
+  model/urdf/xml_support.cpp
+)
+
+target_include_directories(zmpkit_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(zmpkit_core
+  PUBLIC Eigen3::Eigen fmt::fmt zmpkit_build_flags
+  PRIVATE mujoco::mujoco urdfdom::urdfdom_model tinyxml2::tinyxml2)
+add_subdirectory(io)  # importers, manifests, export (lib/io/CMakeLists.txt)

@@ -1,0 +1,61 @@
+#pragma once
+/// @file
+/// What an import did, file by file: rows read, rows dropped and why, values masked, time span,
+/// rate, gaps, channels found, and every resampling onto the trial's time base. Nothing an
+/// importer drops is left out of this report (`zmpkit info TRIAL` prints it).
+
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace zmpkit {
+
+/// A stretch where consecutive stamps are further apart than the file's usual step allows.
+struct TimeGap {
+  double t_before{0.0};  ///< the last stamp before the gap [s]
+  double t_after{0.0};   ///< the first stamp after it [s]
+  int line{0};           ///< the line of the stamp after the gap
+};
+
+/// The summary of one file (or one hrpsys port file) an importer read.
+struct FileReport {
+  std::string path;
+  std::string format;               ///< the importer that read it: "hrpsys_seqplay", ...
+  std::size_t lines{0};             ///< every line of the file, headers and comments included
+  std::size_t rows_read{0};         ///< data rows seen (header, blank and comment lines excluded)
+  std::size_t rows_kept{0};         ///< rows_read minus every dropped row
+  std::map<std::string, std::size_t> rows_dropped;  ///< why -> how many ("duplicate stamp", ...)
+  std::size_t values_masked{0};     ///< cells that became NaN+mask (NaN, Inf, empty, not a number)
+  std::size_t columns{0};
+  double t_first{0.0};              ///< first kept stamp [s]
+  double t_last{0.0};               ///< last kept stamp [s]
+  double rate_hz{0.0};              ///< 1 / median step; 0 with fewer than two rows
+  std::vector<TimeGap> gaps;
+  std::vector<std::string> channels;  ///< "joint_positions (29 components, columns 2-30)", ...
+
+  std::size_t dropped_total() const;
+};
+
+/// One stream put onto the trial's time base.
+struct Resampling {
+  std::string channel;     ///< "base_position", "planned_contact:lfsensor", ...
+  std::string from;        ///< the file it came from
+  std::string method;      ///< "linear", "hold", or "exact" (same stamps, copied)
+  std::size_t masked{0};   ///< target samples left masked: outside the source span or in a gap
+};
+
+/// Everything an import did.
+struct ImportReport {
+  std::string trial_path;
+  std::string format;
+  std::vector<FileReport> files;
+  std::vector<Resampling> resamplings;
+  std::vector<std::string> unknown;  ///< inputs found but not mapped to a role (hrpsys ports, ...)
+  std::vector<std::string> notes;    ///< conversions applied ("zmp: base frame -> world", ...)
+};
+
+/// A plain-text rendering of the report, one file per block, for `zmpkit info`.
+std::string DescribeReport(const ImportReport& report);
+
+}  // namespace zmpkit

@@ -1,0 +1,46 @@
+#pragma once
+/// @file
+/// Loading a robot model from a file. The format is chosen by content first (a `#VRML` first
+/// line, a `<robot>` or `<mujoco>` root element), then by extension.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "zmpkit/core/diagnostics.h"
+#include "zmpkit/model/robot_model.h"
+
+namespace zmpkit {
+
+enum class ModelFormat { kVrml, kUrdf, kMjcf };
+
+std::string_view ToString(ModelFormat format);
+
+struct ModelLoadOptions {
+  /// URDF: sole descriptions (`*.rsdf` files, as in jvrc_description). Empty: look for
+  /// `*.rsdf` beside the URDF and in `../rsdf/<robot name>/`, else derive from foot collision boxes.
+  std::vector<std::filesystem::path> sole_files;
+  /// Link names of the feet whose soles are derived when no sole file names them. Empty: links
+  /// whose names look like ankles or feet and that end a leg chain.
+  std::vector<std::string> foot_links;
+};
+
+/// Sniffs the format of a model file; nullopt (with an error to `sink`) when it is none of them.
+std::optional<ModelFormat> DetectModelFormat(const std::filesystem::path& path, DiagnosticSink& sink);
+
+/// Loads a model in any supported format. On failure, returns nullopt after reporting at least
+/// one error to `sink`; warnings may be reported on success.
+std::optional<RobotModel> LoadRobotModel(const std::filesystem::path& path,
+                                         const ModelLoadOptions& options, DiagnosticSink& sink);
+
+/// The format-specific loaders behind LoadRobotModel.
+std::optional<RobotModel> LoadVrmlModel(const std::filesystem::path& path,
+                                        const ModelLoadOptions& options, DiagnosticSink& sink);
+std::optional<RobotModel> LoadUrdfModel(const std::filesystem::path& path,
+                                        const ModelLoadOptions& options, DiagnosticSink& sink);
+std::optional<RobotModel> LoadMjcfModel(const std::filesystem::path& path,
+                                        const ModelLoadOptions& options, DiagnosticSink& sink);
+
+}  // namespace zmpkit

@@ -1,0 +1,22 @@
+# io/: importers, the trial manifest and the export. Sources join zmpkit_core (one library).
+# yaml-cpp (libyaml-cpp-dev) reads trial manifests; fast_float (libfast-float-dev) parses numbers.
+find_package(yaml-cpp REQUIRED)
+find_package(FastFloat REQUIRED)
+
+target_sources(zmpkit_core PRIVATE
+  assemble.cpp
+  delimited_importer.cpp
+  export.cpp
+  finish.cpp
+  hrpsys_datalogger_importer.cpp
+  hrpsys_seqplay_importer.cpp
+  import_report.cpp
+  line_reader.cpp
+  manifest.cpp
+  manifest_importer.cpp
+  openhrp_log_importer.cpp
+  registry.cpp
+  table_stream.cpp
+  text_table.cpp
+)
+target_link_libraries(zmpkit_core PRIVATE yaml-cpp FastFloat::fast_float)

@@ -1,0 +1,66 @@
+#pragma once
+// One master time base per trial. Every other stream is put onto the master's stamps explicitly
+// (linear for continuous values, hold for discrete ones such as contact flags), and each such
+// resampling is recorded in the ImportReport. A target stamp that falls in a gap of the source,
+// or outside its span, stays missing: a gap is never bridged.
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "zmpkit/core/series.h"
+#include "zmpkit/core/trial.h"
+#include "zmpkit/io/import_report.h"
+
+namespace zmpkit::io {
+
+enum class Interpolation { kLinear, kHold };
+
+/// The channels read from one file, on that file's own stamps.
+struct Stream {
+  std::vector<double> t;                ///< strictly increasing [s]
+  std::vector<std::int64_t> stamp_ns;   ///< optional original integer stamps
+  std::vector<Channel> channels;
+  std::vector<Interpolation> interpolation;  ///< one per channel
+  FileReport report;
+
+  void Add(Channel channel, Interpolation how) {
+    channels.push_back(std::move(channel));
+    interpolation.push_back(how);
+  }
+};
+
+/// The default for a role: hold for flags (planned contacts), linear for the rest.
+Interpolation DefaultInterpolation(Role role);
+
+/// `src` (on stamps `t_src`) sampled at `t_dst`. Steps of the source longer than `max_step` are
+/// gaps: targets inside them are masked, as are targets outside the source span. `masked` counts
+/// target samples left masked that way.
+Series Resample(std::span<const double> t_src, const Series& src, std::span<const double> t_dst,
+                Interpolation how, double max_step, std::size_t& masked);
+
+/// The time base of streams[master] and every stream's channels on it (moved out of the
+/// streams). File reports are appended to report.files, resamplings to report.resamplings.
+struct Assembled {
+  TimeBase time;
+  std::vector<Channel> channels;
+};
+Assembled AssembleOnMaster(std::vector<Stream>& streams, std::size_t master, double gap_factor,
+                           ImportReport& report);
+
+/// Median step of strictly increasing stamps (0 with fewer than two).
+double MedianStep(std::span<const double> t);
+
+/// p_W = p_WB + R_WB(rpy) p_B for each sample of a base-frame point series; masked where any
+/// input is. Used for hrpsys ZMPs, which are logged relative to the base link.
+Series BaseFrameToWorld(const Series& p_B, const Series& p_WB, const Series& rpy_WB);
+
+/// "foot_force:lfsensor" for messages and reports.
+std::string ChannelLabel(const ChannelKey& key);
+
+/// Integer nanosecond stamps from seconds, for sources whose stamps are decimal fixed-point.
+std::vector<std::int64_t> StampsNs(std::span<const double> t);
+
+}  // namespace zmpkit::io

@@ -1,0 +1,3 @@
+# samples/: the sample robot (robot/, data only) and the sample simulator that makes the
+# committed sample trials (sim/, the zmpkit_sim library behind `zmpkit simulate`).
+add_subdirectory(sim)

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang (ASan + UBSan, zmpkit_core instrumented for coverage)
+# and runs each for a bounded time, seeded with tests/fuzz/seeds/<format> and tests/data/io/broken.
+# Exits non-zero when any target crashes, leaks, trips a sanitizer or times out; the input that
+# did it is kept as <build>/artifacts/<target>-crash-* (add it to the broken corpus once fixed).
+#
+# Usage: scripts/run-fuzzers.sh [seconds per target, default 25]
+#   ZMPKIT_FUZZ_BUILD=dir   the build directory (default build-fuzz)
+# Needs clang and libclang-rt-14-dev (libFuzzer and the sanitizer runtimes), from scripts/setup.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-25}
+build=${ZMPKIT_FUZZ_BUILD:-build-fuzz}
+formats=(hrpsys_seqplay hrpsys_datalogger delimited zmpkit_csv openhrp_log grxui_csv)
+
+command -v clang++ >/dev/null || { echo "fuzz: clang++ not found (scripts/setup.sh installs clang)" >&2; exit 1; }
+CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DZMPKIT_BUILD_FUZZERS=ON -DZMPKIT_SANITIZE=ON -DZMPKIT_BUILD_TESTS=OFF -DZMPKIT_BUILD_BENCH=OFF \
+  -DBUILD_SHARED_LIBS=OFF >/dev/null
+cmake --build "$build" -j2 --target fuzzers
+
+mkdir -p "$build/artifacts"
+failed=()
+for format in "${formats[@]}"; do
+  target=fuzz_$format
+  corpus="$build/corpus/$target"  # grows across runs; the first directory is where libFuzzer writes
+  mkdir -p "$corpus"
+  log="$build/$target.log"
+  echo "fuzz: $target for ${seconds}s"
+  status=0
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    "$build/tests/fuzz/$target" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" \
+    "$corpus" "tests/fuzz/seeds/$format" tests/data/io/broken >"$log" 2>&1 || status=$?
+  grep -E '^(#[0-9]+ *DONE|stat::number_of_executed_units|stat::peak_rss_mb)' "$log" | tr '\n' ' ' || true
+  echo
+  if [ "$status" -ne 0 ]; then
+    echo "fuzz: $target FAILED (exit $status); log $log:" >&2
+    grep -m1 -A30 -E 'ERROR: |runtime error|==ERROR|deadly signal|Timeout|terminate called' "$log" >&2 || tail -30 "$log" >&2
+    failed+=("$target")
+  fi
+done
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "fuzz: ${#failed[@]} target(s) failed: ${failed[*]}" >&2
+  exit 1
+fi
+echo "fuzz: all ${#formats[@]} targets ran ${seconds}s each without a crash or sanitizer report"

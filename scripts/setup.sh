@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs what zmpkit needs to build and test, from Debian 12's packages, and nothing else.
+# Safe to run again: it installs only what is missing. Needs root (or sudo) for apt-get.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config  # toolchain: GCC 12, CMake 3.25, Ninja
+  libeigen3-dev                                 # linear algebra
+  libfmt-dev                                    # formatting (GCC 12 has no std::format)
+  libcli11-dev                                  # the command line
+  nlohmann-json3-dev                            # JSON output
+  libmujoco-dev libqhull-dev                    # MJCF models (MuJoCo's compiler); its CMake config names qhull's headers
+  liburdfdom-dev                                # URDF models
+  libtinyxml2-dev                               # line numbers for URDF diagnostics
+  libyaml-cpp-dev                               # trial manifests
+  libfast-float-dev                             # fast number parsing in the importers
+  libgtest-dev libgmock-dev libbenchmark-dev    # tests and benchmarks
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages are installed"
+  exit 0
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "setup: run as root (apt-get needs it): missing ${missing[*]}" >&2; exit 1; }
+  sudo=sudo
+fi
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "setup: done"

@@ -1,0 +1,53 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests read small committed data from tests/data and, where present, the real public files in
+# ../shared/data beside the checkout (tests that need those skip with a message when absent).
+set(ZMPKIT_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+get_filename_component(ZMPKIT_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+
+add_library(zmpkit_test_support STATIC support/test_paths.cpp)
+target_include_directories(zmpkit_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(zmpkit_test_support PUBLIC
+  ZMPKIT_TEST_DATA_DIR="${ZMPKIT_TEST_DATA_DIR}"
+  ZMPKIT_SHARED_DATA_DIR="${ZMPKIT_SHARED_DATA_DIR}"
+  ZMPKIT_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
+  ZMPKIT_CLI_PATH="$<TARGET_FILE:zmpkit_cli>")
+target_link_libraries(zmpkit_test_support PUBLIC zmpkit::core GTest::gtest GTest::gtest_main)
+
+# zmpkit_add_test(NAME SOURCES file... [LIBS target...])
+function(zmpkit_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE zmpkit_test_support ${ARG_LIBS})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+zmpkit_add_test(core_test SOURCES
+  core/diagnostics_test.cpp core/frames_test.cpp core/series_test.cpp core/trial_test.cpp
+  core/units_test.cpp)
+zmpkit_add_test(kinematics_test SOURCES model/kinematics_test.cpp model/sole_geometry_test.cpp)
+zmpkit_add_test(cli_test SOURCES cli/cli_test.cpp)
+add_dependencies(cli_test zmpkit_cli)
+
+# VRML loader tests
+zmpkit_add_test(vrml_loader_test SOURCES model/vrml_loader_test.cpp)
+
+# URDF / MJCF loader tests and the MuJoCo kinematics oracle
+zmpkit_add_test(urdf_loader_test SOURCES model/urdf_loader_test.cpp LIBS console_bridge::console_bridge)
+zmpkit_add_test(mjcf_loader_test SOURCES model/mjcf_loader_test.cpp LIBS mujoco::mujoco)
+zmpkit_add_test(kinematics_oracle_test SOURCES model/kinematics_oracle_test.cpp LIBS mujoco::mujoco)
+
+# Sample robot: VRML, URDF and MJCF twins agree
+zmpkit_add_test(sample_robot_twins_test SOURCES model/sample_robot_twins_test.cpp)
+
+# io: importers
+zmpkit_add_test(io_test SOURCES io/text_table_test.cpp io/hrpsys_test.cpp io/csv_manifest_test.cpp
+  io/openhrp_log_test.cpp io/broken_corpus_test.cpp)
+target_include_directories(io_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/io's private headers
+zmpkit_add_test(io_cli_test SOURCES cli/io_cli_test.cpp)
+add_dependencies(io_cli_test zmpkit_cli)
+
+# sim: the sample simulator
+zmpkit_add_test(sim_test SOURCES sim/leg_ik_test.cpp sim/preview_control_test.cpp sim/footstep_plan_test.cpp
+  sim/simulation_test.cpp LIBS zmpkit_sim)

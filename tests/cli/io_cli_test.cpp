@@ -1,0 +1,96 @@
+// End-to-end tests of `zmpkit info` and `zmpkit export` as a user runs them.
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/test_paths.h"
+
+namespace zmpkit {
+namespace {
+
+struct CliRun {
+  int exit_code{-1};
+  std::string out;
+  std::string err;
+};
+
+CliRun RunCli(const std::string& arguments) {
+  const std::string err_path = ::testing::TempDir() + "zmpkit_io_cli_stderr.txt";
+  const std::string command = testing::CliPath().string() + " " + arguments + " 2>" + err_path;
+  CliRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer{};
+  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) run.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_path);
+  std::stringstream ss;
+  ss << err.rdbuf();
+  run.err = ss.str();
+  return run;
+}
+
+std::string TempDir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "zmpkit_io_cli_" + name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(IoCli, InfoSummarizesEachFileAndJsonParses) {
+  const std::string dir = TempDir("info");
+  std::ofstream(dir + "/w.pos") << "0.0 0.1 \n0.002 0.2 \n0.002 0.3 \n0.004 nan \n";
+  const CliRun text = RunCli("info " + dir + "/w.pos");
+  EXPECT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("rows read 4, kept 3, dropped 1"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("dropped duplicate stamp: 1"), std::string::npos) << text.out;
+  EXPECT_NE(text.err.find("w.pos:3: warning"), std::string::npos) << text.err;
+  // Per channel, as the JSON has it: 1 of the 3 kept values is NaN.
+  EXPECT_NE(text.out.find("  joint_positions: 1 component, 1 of 3 values masked"), std::string::npos) << text.out;
+  const CliRun json = RunCli("info " + dir + "/w.pos --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["format"], "hrpsys_seqplay");
+  EXPECT_EQ(j["files"][0]["rows_kept"], 3);
+  EXPECT_EQ(j["files"][0]["values_masked"], 1);
+  EXPECT_EQ(j["files"][0]["rows_dropped"]["duplicate stamp"], 1);
+  ASSERT_EQ(j["channels"].size(), 1u);
+  EXPECT_EQ(j["channels"][0]["masked"], 1);
+}
+
+TEST(IoCli, BadInputExitsThreeAndNamesTheLine) {
+  const std::string dir = TempDir("bad");
+  std::ofstream(dir + "/w.pos") << "0.0 0.1 0.2 \n0.002 0.2 \n";
+  const CliRun run = RunCli("info " + dir + "/w.pos");
+  EXPECT_EQ(run.exit_code, 3);
+  EXPECT_NE(run.err.find("w.pos:2: error: 2 cells, expected 3"), std::string::npos) << run.err;
+  EXPECT_EQ(RunCli("info /nonexistent/trial").exit_code, 3);
+  EXPECT_EQ(RunCli("info " + dir + "/w.pos --format nope").exit_code, 3);
+}
+
+TEST(IoCli, ExportThenInfoGivesTheSameTrial) {
+  ZMPKIT_SHARED_DATA_OR_SKIP(pos, "hrpsys-samplerobot-walk/samplerobot-gopos000.pos");
+  const std::string out = TempDir("export");
+  const CliRun exported = RunCli("export " + pos.string() + " --out " + out);
+  ASSERT_EQ(exported.exit_code, 0) << exported.err;
+  const auto a = nlohmann::json::parse(RunCli("info " + pos.string() + " --json").out);
+  const CliRun again = RunCli("info " + out + " --json");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  const auto b = nlohmann::json::parse(again.out);
+  EXPECT_EQ(b["format"], "zmpkit_csv");
+  EXPECT_EQ(a["samples"], b["samples"]);
+  EXPECT_EQ(a["channels"], b["channels"]);
+  EXPECT_EQ(RunCli("export " + pos.string() + " --out /proc/zmpkit_cannot_write").exit_code, 4);
+}
+
+}  // namespace
+}  // namespace zmpkit

@@ -1,0 +1,2 @@
+zmpkit_trial: 1
+files: [ {path: a.csv

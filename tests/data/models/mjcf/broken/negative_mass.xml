@@ -1,0 +1,8 @@
+<mujoco model="negative_mass">
+  <worldbody>
+    <body name="a">
+      <joint type="hinge"/>
+      <inertial pos="0 0 0" mass="-1.5" diaginertia="0.1 0.1 0.1"/>
+    </body>
+  </worldbody>
+</mujoco>

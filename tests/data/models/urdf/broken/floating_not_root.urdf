@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<robot name="floating_not_root">
+  <link name="a">
+    <inertial>
+      <mass value="1.0"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>
+    </inertial>
+  </link>
+  <link name="b"/>
+  <joint name="loose" type="floating">
+    <parent link="a"/>
+    <child link="b"/>
+  </joint>
+</robot>

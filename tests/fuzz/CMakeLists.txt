@@ -1,0 +1,30 @@
+# libFuzzer targets, one per text importer (clang only: CC=clang CXX=clang++
+# -DZMPKIT_BUILD_FUZZERS=ON; libFuzzer comes with Debian's libclang-rt-14-dev). zmpkit_core is
+# built with clang's coverage instrumentation (-fsanitize=fuzzer-no-link) so that libFuzzer sees
+# the importers' branches, not only the harness's. scripts/run-fuzzers.sh configures a build
+# (with ASan + UBSan), builds every target and runs each for a bounded time.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "ZMPKIT_BUILD_FUZZERS needs clang (libFuzzer): configure with CC=clang CXX=clang++")
+endif()
+target_compile_options(zmpkit_core PRIVATE -fsanitize=fuzzer-no-link)
+# format -> the file name a single-file input is written to (formats detect by name too)
+set(zmpkit_fuzzers
+  "hrpsys_seqplay|walk.pos"
+  "hrpsys_datalogger|log.RobotHardware0_q"
+  "delimited|walk.csv"
+  "zmpkit_csv|trial.yaml"
+  "openhrp_log|walk.log"
+  "grxui_csv|robot.csv")
+set(zmpkit_fuzz_targets "")
+foreach(entry IN LISTS zmpkit_fuzzers)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 format)
+  list(GET parts 1 file)
+  add_executable(fuzz_${format} fuzz_importer.cpp)
+  target_compile_definitions(fuzz_${format} PRIVATE ZMPKIT_FUZZ_FORMAT="${format}" ZMPKIT_FUZZ_FILE="${file}")
+  target_compile_options(fuzz_${format} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${format} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_${format} PRIVATE zmpkit::core zmpkit_build_flags)
+  list(APPEND zmpkit_fuzz_targets fuzz_${format})
+endforeach()
+add_custom_target(fuzzers DEPENDS ${zmpkit_fuzz_targets})
