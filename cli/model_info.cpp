@@ -36,7 +36,10 @@ nlohmann::json LimitJson(double value) { return std::isnan(value) ? nlohmann::js
 
 std::string LimitText(double value) { return std::isnan(value) ? std::string("-") : fmt::format("{:.6g}", value); }
 
-std::string Vec3Text(const Eigen::Vector3d& v) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", v.x(), v.y(), v.z()); }
+// Adding 0.0 turns -0 (from atan2 of a zero rotation) into 0, which is what a reader expects to see.
+std::string Vec3Text(const Eigen::Vector3d& v) {
+  return fmt::format("({:.6g}, {:.6g}, {:.6g})", v.x() + 0.0, v.y() + 0.0, v.z() + 0.0);
+}
 
 std::string LinkName(const RobotModel& model, int link) {
   return link >= 0 && static_cast<std::size_t>(link) < model.links.size() ? model.links[static_cast<std::size_t>(link)].name

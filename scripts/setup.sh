@@ -9,7 +9,8 @@ packages=(
   libfmt-dev                                    # formatting (GCC 12 has no std::format)
   libcli11-dev                                  # the command line
   nlohmann-json3-dev                            # JSON output
-  libmujoco-dev libqhull-dev                    # MJCF models (MuJoCo's compiler); its CMake config names qhull's headers
+  libmujoco-dev                                 # MJCF models (MuJoCo's compiler) and the kinematics oracle
+  libqhull-dev libgl-dev libopengl-dev libglx-dev  # what MuJoCo's CMake config asks for (qhull headers, OpenGL)
   liburdfdom-dev                                # URDF models
   libtinyxml2-dev                               # line numbers for URDF diagnostics
   libyaml-cpp-dev                               # trial manifests
