@@ -12,6 +12,11 @@
 /// settles at Δ = −k_a e₀ / (k_a β + k_s): a ZMP ahead of the reference (a heavier torso front)
 /// moves the base back until the ZMP is back on the reference. k_s, small, returns Δ to zero
 /// when the feet carry nothing to measure.
+///
+/// On a walk the hip loop (about 0.7 Hz) cannot follow the landing and load-transfer transients
+/// that make most of the ZMP error, so FootStabilizer adds the two fast loops of hrpsys's
+/// Stabilizer: ankle damping control (each foot's CoP onto its sole centre) and foot force
+/// difference control (the load split between the feet that the reference ZMP asks for).
 
 #include <array>
 

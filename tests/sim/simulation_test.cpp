@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
@@ -121,7 +122,7 @@ TEST_F(Walk4Test, BothModesWalkFourStepsWithoutFalling) {
 TEST_F(Walk4Test, TheStabilizerCutsTheWalkZmpErrorByAtLeastThirtyPercent) {
   const TrialMetrics open = ComputeMetrics(*open_);
   const TrialMetrics stabilized = ComputeMetrics(*stabilized_);
-  ASSERT_GT(open.rms_samples, 1000u);
+  ASSERT_GT(open.rms_samples, 400u);  // 4.9 s at 100 Hz, the CoP defined (both feet never off)
   EXPECT_LE(stabilized.rms_zmp, 0.7 * open.rms_zmp)
       << "open " << 1e3 * open.rms_zmp << " mm, stabilized " << 1e3 * stabilized.rms_zmp << " mm";
 }
@@ -162,6 +163,7 @@ TEST(CommittedTrialTest, Walk4StabilizedImportsAndItsQuietStanceWeighsTheRobot) 
   ASSERT_TRUE(imported.has_value());
   const Trial& trial = imported->trial;
   ASSERT_TRUE(trial.model() != nullptr) << "the manifest's robot was not loaded";
+  EXPECT_EQ(std::filesystem::path(trial.model()->source_path).filename(), "zmpbot.wrl") << "the VRML source of truth";
   const Channel* left = trial.Find(Role::kFootForce, "lfsensor");
   const Channel* right = trial.Find(Role::kFootForce, "rfsensor");
   ASSERT_TRUE(left != nullptr && right != nullptr);
@@ -175,7 +177,7 @@ TEST(CommittedTrialTest, Walk4StabilizedImportsAndItsQuietStanceWeighsTheRobot) 
     sum += left->series.value(2, k) + right->series.value(2, k);
     ++n;
   }
-  ASSERT_GT(n, 50);
+  ASSERT_GE(n, 40);  // 0.5 s at 100 Hz
   EXPECT_NEAR(sum / n / weight, 1.0, 0.01) << "mean summed Fz " << sum / n << " N, m g " << weight << " N";
 }
 

@@ -2,7 +2,7 @@
 zmpkit_trial: 1
 name: sway
 format: zmpkit_csv
-robot: /work/main/samples/sim/../robot/zmpbot.xml
+robot: ../../robot/zmpbot.wrl
 sensors:
   - name: lfsensor
     link: LLEG_ANKLE_R
@@ -13,7 +13,7 @@ sensors:
     translation: [0, 0, -0.06]
     rotation: [1, 0, 0, 0, 1, 0, 0, 0, 1]
 soles:
-  - name: LLEG_ANKLE_R_sole
+  - name: left
     link: LLEG_ANKLE_R
     translation: [0.02, 0, -0.09999999999999999]
     rotation: [1, 0, 0, 0, 1, 0, 0, 0, 1]
@@ -22,7 +22,7 @@ soles:
       - [0.11, -0.06]
       - [0.11, 0.06]
       - [-0.11, 0.06]
-  - name: RLEG_ANKLE_R_sole
+  - name: right
     link: RLEG_ANKLE_R
     translation: [0.02, 0, -0.09999999999999999]
     rotation: [1, 0, 0, 0, 1, 0, 0, 0, 1]
@@ -107,16 +107,16 @@ files:
         columns: [planned_contact:rfsensor.contact]
         components: [contact]
       - role: true_cop
-        qualifier: LLEG_ANKLE_R_sole
+        qualifier: left
         frame: W
         source: zmpkit simulate (MuJoCo)
-        columns: [true_cop:LLEG_ANKLE_R_sole.x, true_cop:LLEG_ANKLE_R_sole.y, true_cop:LLEG_ANKLE_R_sole.z]
+        columns: [true_cop:left.x, true_cop:left.y, true_cop:left.z]
         components: [x, y, z]
       - role: true_cop
-        qualifier: RLEG_ANKLE_R_sole
+        qualifier: right
         frame: W
         source: zmpkit simulate (MuJoCo)
-        columns: [true_cop:RLEG_ANKLE_R_sole.x, true_cop:RLEG_ANKLE_R_sole.y, true_cop:RLEG_ANKLE_R_sole.z]
+        columns: [true_cop:right.x, true_cop:right.y, true_cop:right.z]
         components: [x, y, z]
       - role: true_cop
         frame: W
