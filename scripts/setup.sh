@@ -16,6 +16,7 @@ packages=(
   libyaml-cpp-dev                               # trial manifests
   libfast-float-dev                             # fast number parsing in the importers
   libgtest-dev libgmock-dev libbenchmark-dev    # tests and benchmarks
+  clang libclang-rt-14-dev                      # libFuzzer targets of the importers (scripts/run-fuzzers.sh)
 )
 
 missing=()

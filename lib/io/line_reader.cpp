@@ -1,11 +1,23 @@
 #include "io/line_reader.h"
 
+#include <sys/stat.h>
+
+#include <algorithm>
 #include <cstring>
 
 namespace zmpkit::io {
 
+// The buffer is no larger than the file (plus one byte to see the end): a small file costs no
+// 4 MB allocation, and Refill grows the buffer if the file grows or a line does not fit.
 LineReader::LineReader(const std::filesystem::path& path, std::size_t buffer_bytes)
-    : file_(std::fopen(path.c_str(), "rb")), buffer_(buffer_bytes) {}
+    : file_(std::fopen(path.c_str(), "rb")) {
+  std::size_t bytes = buffer_bytes;
+  struct stat info {};
+  if (file_ && fstat(fileno(file_), &info) == 0 && S_ISREG(info.st_mode) && info.st_size >= 0) {
+    bytes = std::min(bytes, std::max<std::size_t>(static_cast<std::size_t>(info.st_size) + 1, 4096));
+  }
+  buffer_.resize(std::max<std::size_t>(bytes, 1));
+}
 
 LineReader::~LineReader() {
   if (file_) std::fclose(file_);

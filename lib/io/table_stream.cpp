@@ -9,24 +9,16 @@
 namespace zmpkit::io {
 
 namespace {
-// A long log's blocks are hundreds of MB, and a page fault per 4 KiB page cost more CPU than the
-// parsing (over 1 s of system time per 600 MB on a virtual machine). So: 2 MB pages where the
-// kernel has them (MADV_HUGEPAGE), and the whole reservation faulted in by one call
-// (MADV_POPULATE_WRITE, Linux 5.14) instead of one trap per page. The reservation is the row
-// estimate (+2 %), so populating it costs no memory the rows will not use. Both are hints: an
-// older kernel ignores them and the pages fault in as they are written.
+// A long log's blocks are hundreds of MB: backing them with 2 MB pages cuts the page faults
+// (a large share of the import time) by 512x. Only a hint; a kernel without THP ignores it.
+// (Prefaulting the whole reservation with MADV_POPULATE_WRITE saved at most 5 % more but would
+// make an overestimated row count cost real memory: not done.)
 void PrepareBlock(void* data, std::size_t bytes) {
   if (bytes == 0) return;
   constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
   const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
   const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
   if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#ifdef MADV_POPULATE_WRITE
-  constexpr std::uintptr_t kPage = 4096;
-  const auto first = reinterpret_cast<std::uintptr_t>(data) & ~(kPage - 1);
-  const auto last = (reinterpret_cast<std::uintptr_t>(data) + bytes + kPage - 1) & ~(kPage - 1);
-  madvise(reinterpret_cast<void*>(first), last - first, MADV_POPULATE_WRITE);
-#endif
 }
 
 }  // namespace
@@ -87,6 +79,24 @@ class StreamStore final : public RowStore {
 std::optional<Stream> ReadStream(const std::filesystem::path& path, const TableShape& shape,
                                  const StreamSpec& spec, DiagnosticSink& sink) {
   Stream stream;
+  // An importer maps columns by the format's layout (a .hip is time + roll pitch yaw): a file
+  // with fewer columns than that is an error here, never a write past the row.
+  bool columns_ok = true;
+  const auto check = [&](std::size_t column, const std::string& what) {
+    if (column < shape.columns) return;
+    sink.Error(path.string(), shape.header_line, 0,
+               fmt::format("{} expected in column {}, but the rows have {} column{}", what, column + 1, shape.columns,
+                           shape.columns == 1 ? "" : "s"));
+    columns_ok = false;
+  };
+  if (spec.time_column != kNoTimeColumn) check(spec.time_column, "time");
+  for (const ChannelColumns& channel : spec.channels) {
+    for (std::size_t k = 0; k < channel.columns.size() && columns_ok; ++k) {
+      check(channel.columns[k], fmt::format("{}.{}", ChannelLabel(channel.key),
+                                            k < channel.components.size() ? channel.components[k] : std::to_string(k)));
+    }
+  }
+  if (!columns_ok) return std::nullopt;
   std::vector<Eigen::MatrixXd> blocks;
   std::vector<std::string> labels(shape.columns);
   for (std::size_t c = 0; c < shape.columns; ++c) {

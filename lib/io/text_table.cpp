@@ -1,7 +1,9 @@
 #include "io/text_table.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -84,6 +86,57 @@ bool LooksBinary(std::string_view bytes) {
     if (u < 0x20 && c != '\n' && c != '\r' && c != '\t') ++odd;
   }
   return odd * 20 > bytes.size();  // more than 5 % control bytes
+}
+
+// Appends the decimal digits at p to m (wrapping past 19 digits: the caller rejects that) and
+// returns how many there were. Eight bytes at a time while they fit before e: the first non-digit
+// byte is found with SWAR tests (exact for every byte up to it), and the digits before it are
+// converted in a few multiplications. Inlined: it runs twice per cell.
+[[gnu::always_inline]] inline std::size_t AppendDigits(const char*& p, const char* e, std::uint64_t& m) {
+  static constexpr std::uint64_t kScale[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+  const char* const start = p;
+  while (e - p >= 8) {
+    std::uint64_t v;
+    std::memcpy(&v, p, 8);
+    const std::uint64_t nondigit = ((v + 0x4646464646464646) | (v - 0x3030303030303030)) & 0x8080808080808080;
+    const std::size_t n = nondigit ? static_cast<std::size_t>(std::countr_zero(nondigit)) / 8 : 8;
+    if (n == 0) return static_cast<std::size_t>(p - start);
+    std::uint64_t x = (v - 0x3030303030303030) << (8 * (8 - n));  // the n digits on top, leading zeros below
+    x = x * 10 + (x >> 8);
+    x = (((x & 0x000000FF000000FF) * (100 + (1000000ULL << 32))) +
+         (((x >> 16) & 0x000000FF000000FF) * (1 + (10000ULL << 32)))) >> 32;
+    m = m * kScale[n] + x;
+    p += n;
+    if (n < 8) return static_cast<std::size_t>(p - start);
+  }
+  while (p < e && static_cast<unsigned char>(*p - '0') < 10) m = m * 10 + static_cast<unsigned>(*p++ - '0');
+  return static_cast<std::size_t>(p - start);
+}
+
+// Clinger's fast path, for the plain decimals loggers write ("-123.456789"): an optional '-',
+// digits with at most one '.', no exponent, at most 19 digits that make an integer m <= 2^53,
+// and k of them after the point. m and 10^k are then exact doubles and m / 10^k is one correctly
+// rounded IEEE division: the very double fast_float returns (the bit-exact round-trip tests
+// hold). Any other spelling (an exponent, more digits, inf, nan, text) gives nullptr and
+// fast_float decides. Returns the end of the number.
+[[gnu::always_inline]] inline const char* ParsePlainDecimal(const char* p, const char* e, double& value) {
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,
+                                      1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19};
+  const bool negative = p < e && *p == '-';
+  if (negative) ++p;
+  std::uint64_t m = 0;
+  std::size_t digits = AppendDigits(p, e, m);
+  std::size_t fraction = 0;
+  if (p < e && *p == '.') {
+    ++p;
+    fraction = AppendDigits(p, e, m);
+    digits += fraction;
+  }
+  if (digits == 0 || digits > 19 || m > (std::uint64_t{1} << 53)) return nullptr;
+  if (p < e && (*p == 'e' || *p == 'E')) return nullptr;
+  const double magnitude = static_cast<double>(m) / kPow10[fraction];  // fraction <= digits <= 19
+  value = negative ? -magnitude : magnitude;
+  return p;
 }
 
 }  // namespace
@@ -248,11 +301,16 @@ TableRead ReadTable(const std::filesystem::path& path, const TableShape& shape, 
       const char* cell = p;
       if (p < e && *p == '+') ++p;
       double value = kNaN;
-      const auto result = fast_float::from_chars(p, e, value);
-      const char* stop = result.ptr;
+      const char* stop = ParsePlainDecimal(p, e, value);
+      bool parsed = stop != nullptr;
+      if (!parsed) {
+        const auto result = fast_float::from_chars(p, e, value);
+        stop = result.ptr;
+        parsed = result.ec == std::errc();
+      }
       const char* q = stop;
       while (q < e && (*q == ' ' || *q == '\t') && *q != delimiter) ++q;
-      bool ok = result.ec == std::errc() && stop != cell &&
+      bool ok = parsed && stop != cell &&
                 (q == e || (delimiter == kWhitespace ? q != stop : *q == delimiter));
       if (!ok) {  // not a number: find the cell's end and say what it held
         q = cell;

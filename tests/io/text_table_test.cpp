@@ -1,6 +1,8 @@
 // The delimited-text core shared by every text importer, and the time alignment.
 
 #include <cmath>
+#include <cstdlib>
+#include <random>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -150,6 +152,44 @@ TEST(CsvTable, OnePassGrowsTheTargetsWhenTheEstimateFallsShort) {
     ASSERT_EQ(v[r], r < kLong ? 1.0 : 2.0);
   }
   EXPECT_TRUE(sink.diagnostics().empty()) << AllText(sink);
+}
+
+TEST(CsvTable, NumbersAreCorrectlyRoundedOnTheFastPathAndOffIt) {
+  // The plain-decimal fast path (up to 19 digits, no exponent) and fast_float (the rest) must both
+  // give the double strtod gives (glibc's is correctly rounded), digit for digit.
+  std::mt19937_64 rng(7);
+  std::vector<std::string> cells;
+  for (int i = 0; i < 20000; ++i) {
+    const int digits = 1 + static_cast<int>(rng() % 22);
+    const int point = static_cast<int>(rng() % (digits + 1));
+    std::string cell = rng() % 2 ? "-" : "";
+    for (int d = 0; d < digits; ++d) {
+      if (d == point && d > 0) cell += '.';
+      cell += static_cast<char>('0' + rng() % 10);
+    }
+    if (i % 7 == 0) cell += fmt::format("e{}", static_cast<int>(rng() % 40) - 20);
+    cells.push_back(cell);
+  }
+  for (const char* edge : {"9007199254740993", "9007199254740992.5", "0.1", "-0", "0.0000000000000000001",
+                           "1234567890123456789", "12345678901234567890", ".5", "-.25", "5.", "0.30000000000000004"}) {
+    cells.emplace_back(edge);
+  }
+  std::string text;
+  for (std::size_t i = 0; i < cells.size(); ++i) text += fmt::format("{} {}\n", i, cells[i]);
+  const auto path = WriteFile(FreshDir() / "numbers.txt", text);
+  CollectingSink sink;
+  const auto shape = io::ScanTable(path, {}, sink);
+  ASSERT_TRUE(shape) << AllText(sink);
+  VectorStore store(2);
+  FileReport report;
+  const io::TableRead read = io::ReadTable(path, *shape, 0, store, {}, report, sink);
+  ASSERT_EQ(read.rows, cells.size()) << AllText(sink);
+  const std::vector<double> v = store.column(1, cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const double expected = std::strtod(cells[i].c_str(), nullptr);
+    ASSERT_EQ(std::signbit(v[i]), std::signbit(expected)) << cells[i];
+    ASSERT_EQ(v[i], expected) << cells[i];
+  }
 }
 
 TEST(CsvTable, GapsAreFoundAndReported) {
