@@ -11,33 +11,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/cli_runner.h"
 #include "support/test_paths.h"
 
 namespace zmpkit {
 namespace {
 
-struct CliRun {
-  int exit_code{-1};
-  std::string out;
-  std::string err;
-};
-
-CliRun RunCli(const std::string& arguments) {
-  const std::string err_path = ::testing::TempDir() + "zmpkit_io_cli_stderr.txt";
-  const std::string command = testing::CliPath().string() + " " + arguments + " 2>" + err_path;
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer{};
-  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_path);
-  std::stringstream ss;
-  ss << err.rdbuf();
-  run.err = ss.str();
-  return run;
-}
+using testing::CliRun;
+using testing::RunCli;
 
 std::string TempDir(const std::string& name) {
   const std::string dir = ::testing::TempDir() + "zmpkit_io_cli_" + name;
