@@ -1,12 +1,8 @@
 // End-to-end tests of the zmpkit command line: exit codes, help, and `model info` on the bundled
 // sample robot, as a user runs them.
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>

@@ -1,11 +1,7 @@
 // End-to-end tests of `zmpkit info` and `zmpkit export` as a user runs them.
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
