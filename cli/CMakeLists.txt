@@ -5,6 +5,7 @@ add_executable(zmpkit_cli
   model_info.cpp
   info.cpp export.cpp  # zmpkit info / export (importers)
   simulate.cpp  # zmpkit simulate (samples/sim)
+  analyze.cpp  # zmpkit analyze (lib/analysis)
 )
 set_target_properties(zmpkit_cli PROPERTIES OUTPUT_NAME zmpkit)
 target_include_directories(zmpkit_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

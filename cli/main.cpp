@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   RegisterModelVerbs(app, runner);
   RegisterIoVerbs(app, runner);
   RegisterSimulateVerb(app, runner);
+  RegisterAnalyzeVerb(app, runner);
 
   try {
     app.parse(argc, argv);

@@ -13,5 +13,6 @@ using VerbRunner = std::function<int()>;
 void RegisterModelVerbs(CLI::App& app, VerbRunner& runner);
 void RegisterIoVerbs(CLI::App& app, VerbRunner& runner);  ///< `zmpkit info`, `zmpkit export` (info.cpp)
 void RegisterSimulateVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit simulate` (simulate.cpp, samples/sim)
+void RegisterAnalyzeVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit analyze` (analyze.cpp, lib/analysis)
 
 }  // namespace zmpkit::cli

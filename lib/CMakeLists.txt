@@ -50,3 +50,4 @@ target_link_libraries(zmpkit_core
   PUBLIC Eigen3::Eigen fmt::fmt zmpkit_build_flags
   PRIVATE mujoco::mujoco urdfdom::urdfdom_model tinyxml2::tinyxml2)
 add_subdirectory(io)  # importers, manifests, export (lib/io/CMakeLists.txt)
+add_subdirectory(analysis)  # ZMPs, filters, contact, support polygons, metrics (lib/analysis/CMakeLists.txt)

@@ -51,3 +51,12 @@ add_dependencies(io_cli_test zmpkit_cli)
 # sim: the sample simulator
 zmpkit_add_test(sim_test SOURCES sim/leg_ik_test.cpp sim/preview_control_test.cpp sim/footstep_plan_test.cpp
   sim/simulation_test.cpp LIBS zmpkit_sim)
+
+# analysis: filters, contact, geometry, metrics (building blocks), the ZMPs, and Analyze on the
+# sample trials' ground truth
+zmpkit_add_test(analysis_blocks_test SOURCES analysis/filters_test.cpp analysis/contact_test.cpp
+  analysis/phases_test.cpp analysis/polygon_test.cpp analysis/metrics_test.cpp)
+zmpkit_add_test(analysis_test SOURCES analysis/reference_zmp_test.cpp analysis/actual_zmp_test.cpp
+  analysis/analysis_test.cpp analysis/ground_truth_test.cpp)
+zmpkit_add_test(analyze_cli_test SOURCES cli/analyze_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(analyze_cli_test zmpkit_cli)

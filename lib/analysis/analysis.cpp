@@ -1,0 +1,241 @@
+#include "zmpkit/analysis/analysis.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "analysis/comparisons.h"
+#include "analysis/support.h"
+
+namespace zmpkit {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A trial's 3-component world point channel (planned ZMP, true CoP) as a 2-D series.
+ZmpSeries PointChannel(const Channel& channel) {
+  const std::size_t n = channel.series.size();
+  ZmpSeries s;
+  s.p.setConstant(2, static_cast<Eigen::Index>(n), kNaN);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = channel.series.value(0, k);
+    const double y = channel.series.components() > 1 ? channel.series.value(1, k) : kNaN;
+    if (std::isfinite(x) && std::isfinite(y)) {
+      s.p(0, static_cast<Eigen::Index>(k)) = x;
+      s.p(1, static_cast<Eigen::Index>(k)) = y;
+    } else {
+      ++s.undefined;
+    }
+  }
+  return s;
+}
+
+// The wrench channels smoothed by a zero-phase low-pass, when the options ask for it.
+Channel SmoothedChannel(const Channel& channel, const std::vector<SecondOrderSection>& lowpass) {
+  Channel out = channel;
+  if (lowpass.empty()) return out;
+  const std::size_t n = channel.series.size();
+  Eigen::MatrixXd values(channel.series.components(), n);
+  std::vector<double> row(n), smooth(n);
+  for (std::size_t c = 0; c < channel.series.components(); ++c) {
+    for (std::size_t k = 0; k < n; ++k) row[k] = channel.series.value(c, k);
+    FiltFilt(lowpass, row, smooth);
+    for (std::size_t k = 0; k < n; ++k) values(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(k)) = smooth[k];
+  }
+  out.series = Series::FromValues(channel.series.component_names(), std::move(values));
+  return out;
+}
+
+std::vector<Polygon2> SolePolygonsInWorld(const RobotModel& model, const FootGeometry& foot, const FootMotion& motion) {
+  const auto n = static_cast<std::size_t>(motion.p_WF.cols());
+  std::vector<Polygon2> polygons(n);
+  if (foot.sole_index < 0) return polygons;
+  const Sole& sole = model.soles[static_cast<std::size_t>(foot.sole_index)];
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto K = static_cast<Eigen::Index>(k);
+    if (!motion.p_WF.col(K).allFinite()) continue;
+    Eigen::Matrix3d R;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) R(r, c) = motion.R_WF(3 * r + c, K);
+    Polygon2& polygon = polygons[k];
+    polygon.reserve(sole.polygon_F.size());
+    for (const Eigen::Vector2d& v_F : sole.polygon_F) {
+      const Eigen::Vector3d v_W = motion.p_WF.col(K) + R * Eigen::Vector3d(v_F.x(), v_F.y(), 0.0);
+      polygon.push_back(v_W.head<2>());
+    }
+    // A sole seen from below (a foot turned over) would be clockwise; the hull restores CCW order.
+    if (Area(polygon) < 0.0) polygon = ConvexHull(polygon);
+  }
+  return polygons;
+}
+
+}  // namespace
+
+std::string CheckAnalysisOptions(const AnalysisOptions& options, double dt) {
+  std::string problem = CheckDerivativeOptions(options.derivatives, dt);
+  if (!problem.empty()) return problem;
+  if (options.wrench_lowpass.enabled) {
+    problem = CheckButterworth(options.wrench_lowpass, 1.0 / dt);
+    if (!problem.empty()) return "wrench smoothing: " + problem;
+  }
+  problem = CheckContactOptions(options.contact);
+  if (!problem.empty()) return problem;
+  if (!(options.spikes.max_speed_mps > 0.0)) {
+    return fmt::format("a jump speed of {} m/s is not positive", options.spikes.max_speed_mps);
+  }
+  if (!(options.spikes.max_outside_sole_m >= 0.0)) {
+    return fmt::format("an outside-sole tolerance of {} m is not zero or positive", options.spikes.max_outside_sole_m);
+  }
+  if (!std::isnan(options.h_ref_m) && !(options.h_ref_m > 0.0 && std::isfinite(options.h_ref_m))) {
+    return fmt::format("h_ref = {} m is not a positive height", options.h_ref_m);
+  }
+  if (!std::isnan(options.plane_z_m) && !std::isfinite(options.plane_z_m)) {
+    return fmt::format("the ZMP plane height {} m is not finite", options.plane_z_m);
+  }
+  if (!(options.min_vertical_force_ratio >= 0.0 && options.min_vertical_force_ratio < 1.0)) {
+    return fmt::format("a minimum vertical force ratio of {} is not in [0, 1)", options.min_vertical_force_ratio);
+  }
+  for (double threshold : options.sweep_thresholds_N) {
+    if (!std::isfinite(threshold)) return "a sweep threshold is not finite";
+  }
+  if (!(options.max_lag_s >= 0.0 && std::isfinite(options.max_lag_s))) {
+    return fmt::format("a lag range of {} s is not zero or positive", options.max_lag_s);
+  }
+  return {};
+}
+
+std::vector<NamedZmp> ZmpAnalysis::ZmpSeriesIndex() const {
+  std::vector<NamedZmp> index = {
+      {"zmp_eq4", "multi-body ZMP of point masses (Eq.4), smoothed", &reference.eq4},
+      {"zmp_eq4_raw", "multi-body ZMP of point masses (Eq.4), raw finite differences", &reference.eq4_raw},
+      {"zmp_full", "full multi-body ZMP (Eq.4 + links' spin rate), smoothed", &reference.full},
+      {"zmp_full_raw", "full multi-body ZMP, raw finite differences", &reference.full_raw},
+      {"zmp_eq5", "whole-body CoM ZMP (Eq.5), smoothed", &reference.eq5},
+      {"zmp_eq5_raw", "whole-body CoM ZMP (Eq.5), raw", &reference.eq5_raw},
+      {"zmp_eq6", "cart-table pseudo ZMP (Eq.6), smoothed", &reference.eq6},
+      {"zmp_eq6_raw", "cart-table pseudo ZMP (Eq.6), raw", &reference.eq6_raw},
+  };
+  if (!feet.empty()) {
+    index.push_back({"zmp_actual", "actual ZMP of the feet in contact, exact CoPs", &actual.exact});
+    index.push_back({"zmp_actual_eq8", "actual ZMP of the feet in contact, Eq.8 CoPs", &actual.eq8});
+    index.push_back({"zmp_actual_unmasked", "actual ZMP of every foot, whatever its force", &actual.exact_unmasked});
+  }
+  for (const FootAnalysis& foot : feet) {
+    const std::string& s = foot.geometry.sensor;
+    index.push_back({"cop_exact:" + s, "exact CoP of " + s + " in contact", &foot.cop.exact});
+    index.push_back({"cop_eq8:" + s, "Eq.8 CoP of " + s + " in contact", &foot.cop.eq8});
+    index.push_back({"cop_eq8_unmasked:" + s, "Eq.8 CoP of " + s + " at every sample", &foot.cop.eq8_unmasked});
+    index.push_back({"cop_exact_unmasked:" + s, "exact CoP of " + s + " at every sample", &foot.cop.exact_unmasked});
+  }
+  if (has_planned_zmp) index.push_back({"planned_zmp", "the trial's planned ZMP", &planned_zmp});
+  if (has_true_cop) index.push_back({"true_cop", "the simulator's true CoP of both feet", &true_cop});
+  return index;
+}
+
+const ZmpSeries* ZmpAnalysis::FindZmp(std::string_view name) const {
+  for (const NamedZmp& named : ZmpSeriesIndex()) {
+    if (named.name == name) return named.series;
+  }
+  return nullptr;
+}
+
+std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& options, DiagnosticSink& sink,
+                                   const std::string& path) {
+  std::optional<double> dt = UniformStep(trial.time(), sink, path);
+  if (!dt) return std::nullopt;
+  const std::string problem = CheckAnalysisOptions(options, *dt);
+  if (!problem.empty()) {
+    sink.Error(path, 0, 0, problem);
+    return std::nullopt;
+  }
+  ZmpAnalysis a;
+  a.trial_name = trial.name();
+  a.options = options;
+  a.t = trial.time().t;
+  a.dt = *dt;
+  a.gravity = trial.settings().gravity;
+  a.plane_z = std::isnan(options.plane_z_m) ? trial.settings().zmp_plane_height : options.plane_z_m;
+  const std::size_t n = trial.size();
+
+  const Differentiator differentiator(options.derivatives, a.dt);
+  a.savitzky_golay_window_samples = differentiator.window_samples();
+  std::optional<TrialMotion> motion = ComputeTrialMotion(trial, differentiator, sink, path);
+  if (!motion) return std::nullopt;
+  a.motion = std::move(*motion);
+  if (a.motion.invalid_samples > 0) {
+    sink.Warning(path, 0, 0, fmt::format("{} of {} samples have a masked joint or base value: the motion and the "
+                                         "reference ZMP are NaN there", a.motion.invalid_samples, n));
+  }
+
+  ReferenceZmpOptions reference_options;
+  reference_options.gravity = a.gravity;
+  reference_options.plane_z = a.plane_z;
+  reference_options.h_ref_m = options.h_ref_m;
+  reference_options.min_vertical_force_ratio = options.min_vertical_force_ratio;
+  a.reference = ComputeReferenceZmps(a.motion, differentiator, reference_options);
+
+  // The feet: wrench → CoP, contact, events.
+  const RobotModel& model = *trial.model();
+  std::vector<SecondOrderSection> wrench_lowpass;
+  if (options.wrench_lowpass.enabled) {
+    wrench_lowpass = DesignButterworthLowPass(options.wrench_lowpass.order, options.wrench_lowpass.cutoff_hz, 1.0 / a.dt);
+  }
+  ActualZmpOptions actual_options{a.gravity, a.plane_z, options.compensate_mass_below_sensor};
+  std::vector<ContactEvent> all_events;
+  for (std::size_t f = 0; f < a.motion.feet.size(); ++f) {
+    FootAnalysis foot;
+    foot.geometry = a.motion.feet[f];
+    const Channel force = SmoothedChannel(*trial.Find(Role::kFootForce, foot.geometry.sensor), wrench_lowpass);
+    const Channel moment = SmoothedChannel(*trial.Find(Role::kFootMoment, foot.geometry.sensor), wrench_lowpass);
+    foot.cop = ComputeFootCop(force, moment, foot.geometry, a.motion.foot_motion[f], actual_options);
+    foot.fz.resize(n);
+    for (std::size_t k = 0; k < n; ++k) foot.fz[k] = foot.cop.F_W(2, static_cast<Eigen::Index>(k));
+    foot.contact = DetectContact(a.t, foot.fz, options.contact);
+    MaskFootCop(foot.cop, foot.contact.in_contact);
+    foot.events = ContactEvents(a.t, foot.fz, foot.contact, options.contact, f);
+    all_events.insert(all_events.end(), foot.events.begin(), foot.events.end());
+    foot.sole_W = SolePolygonsInWorld(model, foot.geometry, a.motion.foot_motion[f]);
+    if (foot.geometry.sole_index < 0) {
+      sink.Note(path, 0, 0, fmt::format("the model has no sole on the link of {}: its support polygon and "
+                                        "outside-sole checks are skipped", foot.geometry.sensor));
+    }
+    a.feet.push_back(std::move(foot));
+  }
+  if (a.feet.empty()) {
+    sink.Note(path, 0, 0, "the trial has no foot force/torque channels matching the model's sensors: the actual ZMP, "
+                          "contact, phases and support polygons are skipped");
+  }
+  std::vector<FootCop> cops;
+  std::vector<std::vector<std::uint8_t>> contact_flags;
+  for (const FootAnalysis& foot : a.feet) {
+    cops.push_back(foot.cop);
+    contact_flags.push_back(foot.contact.in_contact);
+  }
+  a.actual = ComputeNetZmp(cops, a.motion.foot_motion, contact_flags, a.plane_z);
+
+  // Phases and steps.
+  const std::vector<std::uint8_t> none(n, 0);
+  const std::vector<std::uint8_t>& left = !a.feet.empty() && a.feet[0].geometry.left ? a.feet[0].contact.in_contact : none;
+  const std::vector<std::uint8_t>& right =
+      a.feet.size() >= 2 ? a.feet[1].contact.in_contact
+                         : (a.feet.size() == 1 && !a.feet[0].geometry.left ? a.feet[0].contact.in_contact : none);
+  a.phase = ClassifyPhases(left, right);
+  a.phases = PhaseIntervals(a.phase);
+  a.steps = FindSteps(all_events);
+
+  if (const Channel* planned = trial.Find(Role::kPlannedZmp)) {
+    a.planned_zmp = PointChannel(*planned);
+    a.has_planned_zmp = true;
+  }
+  if (const Channel* truth = trial.Find(Role::kTrueCop, "")) {
+    a.true_cop = PointChannel(*truth);
+    a.has_true_cop = true;
+  }
+
+  ComputeSupport(a);
+  FlagSpikes(a);
+  CompareAll(a, trial);
+  return a;
+}
+
+}  // namespace zmpkit

@@ -1,0 +1,317 @@
+#include "zmpkit/analysis/analysis_output.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <fstream>
+#include <system_error>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace zmpkit {
+namespace {
+
+using nlohmann::json;
+
+// JSON has no NaN: undefined numbers are null.
+json Number(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
+
+json StatsJson(const ErrorStats& s) {
+  return {{"samples", s.samples}, {"rms", Number(s.rms)}, {"max_abs", Number(s.max_abs)},
+          {"bias", Number(s.bias)}, {"std", Number(s.std)}, {"max_abs_time_s", Number(s.max_abs_time_s)}};
+}
+
+json LagJson(const LagEstimate& lag) {
+  return {{"lag_s", Number(lag.lag_s)}, {"correlation", Number(lag.correlation)}, {"samples", lag.samples}};
+}
+
+json FilterJson(const ButterworthOptions& b) {
+  return {{"enabled", b.enabled}, {"type", "butterworth low-pass, forward-backward (zero phase)"},
+          {"order", b.order}, {"cutoff_hz", b.cutoff_hz}};
+}
+
+json SettingsJson(const ZmpAnalysis& a) {
+  const AnalysisOptions& o = a.options;
+  json feet = json::array();
+  for (const FootAnalysis& foot : a.feet) {
+    feet.push_back({{"sensor", foot.geometry.sensor}, {"sole", foot.geometry.sole}, {"left", foot.geometry.left},
+                    {"mass_below_sensor_kg", foot.geometry.mass_below_sensor_kg}});
+  }
+  return {
+      {"gravity_mps2", a.gravity},
+      {"zmp_plane_z_m", a.plane_z},
+      {"dt_s", a.dt},
+      {"total_mass_kg", a.motion.total_mass},
+      {"base", a.motion.base_source},
+      {"motion_lowpass", FilterJson(o.derivatives.lowpass)},
+      {"savitzky_golay",
+       {{"enabled", o.derivatives.savitzky_golay.enabled},
+        {"order", o.derivatives.savitzky_golay.order},
+        {"window_s", o.derivatives.savitzky_golay.window_s},
+        {"window_samples", a.savitzky_golay_window_samples},
+        {"off_means", "central finite differences"}}},
+      {"raw_series", "finite differences of the unsmoothed motion"},
+      {"wrench_lowpass", FilterJson(o.wrench_lowpass)},
+      {"contact",
+       {{"method", "Schmitt trigger on the vertical force in world"},
+        {"on_threshold_N", o.contact.on_threshold_N},
+        {"off_threshold_N", o.contact.off_threshold_N},
+        {"min_on_s", o.contact.min_on_s},
+        {"min_off_s", o.contact.min_off_s}}},
+      {"spikes", {{"max_speed_mps", o.spikes.max_speed_mps}, {"max_outside_sole_m", o.spikes.max_outside_sole_m}}},
+      {"h_ref_m", Number(a.reference.h_ref_m)},
+      {"h_ref_source", a.reference.h_ref_source},
+      {"min_vertical_force_ratio", o.min_vertical_force_ratio},
+      {"compensate_mass_below_sensor", o.compensate_mass_below_sensor},
+      {"max_lag_s", o.max_lag_s},
+      {"feet", feet},
+  };
+}
+
+json CountsJson(const ZmpAnalysis& a) {
+  json series = json::object();
+  for (const NamedZmp& named : a.ZmpSeriesIndex()) series[named.name] = named.series->undefined;
+  json feet = json::object();
+  for (const FootAnalysis& foot : a.feet) {
+    feet[foot.geometry.sensor] = {{"unknown_force_samples", foot.contact.unknown_samples},
+                                  {"dropped_short_contacts", foot.contact.dropped_short_contacts},
+                                  {"bridged_short_gaps", foot.contact.bridged_short_gaps},
+                                  {"out_of_contact_samples",
+                                   a.t.size() - CoveredSamples(foot.contact.contacts)}};
+  }
+  return {{"samples", a.t.size()}, {"motion_invalid_samples", a.motion.invalid_samples},
+          {"undefined_samples_per_series", series}, {"feet", feet}};
+}
+
+json ComparisonsJson(const ZmpAnalysis& a) {
+  json out = json::array();
+  for (const Comparison& c : a.comparisons) {
+    json entry = {{"a", c.a}, {"b", c.b}, {"scope", c.scope}, {"x", StatsJson(c.x)}, {"y", StatsJson(c.y)},
+                  {"planar", StatsJson(c.planar)}};
+    if (c.scope == "all") entry["lag"] = {{"x", LagJson(c.lag_x)}, {"y", LagJson(c.lag_y)}};
+    out.push_back(entry);
+  }
+  return out;
+}
+
+json PhasesJson(const ZmpAnalysis& a) {
+  json time = json::object();
+  for (Phase phase : {Phase::kFlight, Phase::kSingleLeft, Phase::kSingleRight, Phase::kDouble}) {
+    std::size_t samples = 0;
+    for (Phase p : a.phase) samples += p == phase ? 1 : 0;
+    time[std::string(ToString(phase))] = static_cast<double>(samples) * a.dt;
+  }
+  json steps = json::array();
+  for (const Step& s : a.steps) {
+    steps.push_back({{"foot", a.feet.at(s.foot).geometry.sensor}, {"liftoff_s", s.liftoff_s}, {"touchdown_s", s.touchdown_s}});
+  }
+  return {{"time_s", time}, {"intervals", a.phases.size()}, {"steps", steps}};
+}
+
+json FlagsJson(const ZmpAnalysis& a) {
+  json out = json::object();
+  for (const Flag& f : a.flags) {
+    const std::string key = std::string(ToString(f.cause)) + ":" + f.series;
+    json& entry = out[key];
+    if (entry.is_null()) entry = {{"intervals", 0}, {"samples", 0}, {"worst", f.worst}};
+    entry["intervals"] = entry["intervals"].get<std::size_t>() + 1;
+    entry["samples"] = entry["samples"].get<std::size_t>() + f.samples.size();
+    const double worst = entry["worst"].get<double>();
+    entry["worst"] = f.cause == FlagCause::kNearZeroForce ? std::min(worst, f.worst) : std::max(worst, f.worst);
+  }
+  return out;
+}
+
+json MarginsJson(const ZmpAnalysis& a) {
+  json out = json::object();
+  for (const auto& [name, margin] : a.margins) {
+    double least = std::numeric_limits<double>::infinity();
+    std::size_t outside = 0, defined = 0;
+    for (double m : margin) {
+      if (!std::isfinite(m)) continue;
+      ++defined;
+      least = std::min(least, m);
+      outside += m < 0.0 ? 1 : 0;
+    }
+    out[name] = {{"samples", defined}, {"min_margin_m", Number(defined ? least : NAN)},
+                 {"outside_samples", outside}, {"outside_time_s", static_cast<double>(outside) * a.dt}};
+  }
+  return out;
+}
+
+json SweepJson(const ZmpAnalysis& a) {
+  json out = json::object();
+  for (std::size_t f = 0; f < a.sweep.size(); ++f) {
+    json rows = json::array();
+    for (const ThresholdSweepRow& r : a.sweep[f]) {
+      rows.push_back({{"threshold_N", r.threshold_N}, {"masked_samples", r.masked_samples},
+                      {"masked_time_s", r.masked_time_s}, {"max_cop_speed_mps", r.max_cop_speed_mps},
+                      {"outside_sole_samples", r.outside_sole_samples}});
+    }
+    out[a.feet[f].geometry.sensor] = rows;
+  }
+  return out;
+}
+
+json SanityJson(const ZmpAnalysis& a) {
+  json out = json::array();
+  for (const SanityCheck& s : a.sanity) {
+    out.push_back({{"name", s.name}, {"passed", s.passed}, {"value", Number(s.value)}, {"detail", s.detail}});
+  }
+  return out;
+}
+
+// Formats a number for CSV: shortest round trip would be long; 9 significant digits keep
+// positions to well under a micrometre. Undefined values are written "nan".
+std::string Cell(double value) { return std::isfinite(value) ? fmt::format("{:.9g}", value) : "nan"; }
+
+bool OpenForWriting(const std::filesystem::path& file, std::ofstream& out, DiagnosticSink& sink) {
+  out.open(file, std::ios::binary | std::ios::trunc);
+  if (!out) {
+    sink.Error(file.string(), 0, 0, "cannot open the file for writing");
+    return false;
+  }
+  return true;
+}
+
+bool Finish(std::ofstream& out, const std::filesystem::path& file, DiagnosticSink& sink) {
+  out.flush();
+  if (!out) {
+    sink.Error(file.string(), 0, 0, "writing failed (disk full?)");
+    return false;
+  }
+  return true;
+}
+
+bool WriteSeriesCsv(const ZmpAnalysis& a, const std::filesystem::path& file, DiagnosticSink& sink) {
+  std::ofstream out;
+  if (!OpenForWriting(file, out, sink)) return false;
+  const std::vector<NamedZmp> index = a.ZmpSeriesIndex();
+  std::string header = "t [s]";
+  for (const NamedZmp& named : index) header += fmt::format(",{0}.x [m],{0}.y [m]", named.name);
+  header += ",com.x [m],com.y [m],com.z [m],com_acc.x [m/s^2],com_acc.y [m/s^2],com_acc.z [m/s^2]";
+  for (const FootAnalysis& foot : a.feet) header += fmt::format(",fz:{0} [N],contact:{0} [1]", foot.geometry.sensor);
+  header += ",phase";
+  for (const auto& [name, margin] : a.margins) header += fmt::format(",margin:{} [m]", name);
+  out << header << '\n';
+  std::string line;
+  for (std::size_t k = 0; k < a.t.size(); ++k) {
+    const auto K = static_cast<Eigen::Index>(k);
+    line = fmt::format("{:.9g}", a.t[k]);
+    for (const NamedZmp& named : index) {
+      line += ',';
+      line += Cell(named.series->p(0, K));
+      line += ',';
+      line += Cell(named.series->p(1, K));
+    }
+    for (int i = 0; i < 3; ++i) line += "," + Cell(a.reference.com(i, K));
+    for (int i = 0; i < 3; ++i) line += "," + Cell(a.reference.com_acc(i, K));
+    for (const FootAnalysis& foot : a.feet) line += fmt::format(",{},{}", Cell(foot.fz[k]), foot.contact.in_contact[k]);
+    line += fmt::format(",{}", ToString(a.phase[k]));
+    for (const auto& [name, margin] : a.margins) line += "," + Cell(margin[k]);
+    out << line << '\n';
+  }
+  return Finish(out, file, sink);
+}
+
+bool WriteEventsCsv(const ZmpAnalysis& a, const std::filesystem::path& file, DiagnosticSink& sink) {
+  std::ofstream out;
+  if (!OpenForWriting(file, out, sink)) return false;
+  out << "time [s],sample,foot,event\n";
+  std::vector<ContactEvent> events;
+  for (const FootAnalysis& foot : a.feet) events.insert(events.end(), foot.events.begin(), foot.events.end());
+  std::sort(events.begin(), events.end(), [](const ContactEvent& x, const ContactEvent& y) { return x.time_s < y.time_s; });
+  for (const ContactEvent& e : events) {
+    out << fmt::format("{:.9g},{},{},{}\n", e.time_s, e.sample, a.feet[e.foot].geometry.sensor,
+                       e.kind == ContactEventKind::kTouchdown ? "touchdown" : "liftoff");
+  }
+  return Finish(out, file, sink);
+}
+
+bool WriteIntervalsCsv(const ZmpAnalysis& a, const std::filesystem::path& file, DiagnosticSink& sink) {
+  std::ofstream out;
+  if (!OpenForWriting(file, out, sink)) return false;
+  out << "kind,cause,series,begin [s],end [s],first_sample,samples,worst\n";
+  // An interval's end time is the time of its last sample plus one step: intervals tile the time axis.
+  auto end_time = [&a](const SampleInterval& s) { return a.t[s.end - 1] + a.dt; };
+  for (const PhaseInterval& p : a.phases) {
+    out << fmt::format("phase,{},,{:.9g},{:.9g},{},{},\n", ToString(p.phase), a.t[p.samples.begin], end_time(p.samples),
+                       p.samples.begin, p.samples.size());
+  }
+  for (const FootAnalysis& foot : a.feet) {
+    for (const SampleInterval& c : foot.contact.contacts) {
+      out << fmt::format("contact,,{},{:.9g},{:.9g},{},{},\n", foot.geometry.sensor, a.t[c.begin], end_time(c), c.begin,
+                         c.size());
+    }
+  }
+  for (const Flag& f : a.flags) {
+    out << fmt::format("flag,{},{},{:.9g},{:.9g},{},{},{:.6g}\n", ToString(f.cause), f.series, a.t[f.samples.begin],
+                       end_time(f.samples), f.samples.begin, f.samples.size(), f.worst);
+  }
+  return Finish(out, file, sink);
+}
+
+bool WriteSweepCsv(const ZmpAnalysis& a, const std::filesystem::path& file, DiagnosticSink& sink) {
+  std::ofstream out;
+  if (!OpenForWriting(file, out, sink)) return false;
+  out << "foot,threshold [N],masked_samples,masked_time [s],max_cop_speed [m/s],outside_sole_samples\n";
+  for (std::size_t f = 0; f < a.sweep.size(); ++f) {
+    for (const ThresholdSweepRow& r : a.sweep[f]) {
+      out << fmt::format("{},{:.6g},{},{:.9g},{:.6g},{}\n", a.feet[f].geometry.sensor, r.threshold_N, r.masked_samples,
+                         r.masked_time_s, r.max_cop_speed_mps, r.outside_sole_samples);
+    }
+  }
+  return Finish(out, file, sink);
+}
+
+}  // namespace
+
+std::string MetricsJson(const ZmpAnalysis& a) {
+  const json doc = {{"zmpkit_analysis", 1},
+                    {"trial", a.trial_name},
+                    {"samples", a.t.size()},
+                    {"duration_s", a.t.empty() ? 0.0 : a.t.back() - a.t.front()},
+                    {"settings", SettingsJson(a)},
+                    {"counts", CountsJson(a)},
+                    {"phases", PhasesJson(a)},
+                    {"flags", FlagsJson(a)},
+                    {"margins", MarginsJson(a)},
+                    {"comparisons", ComparisonsJson(a)},
+                    {"sanity", SanityJson(a)},
+                    {"threshold_sweep", SweepJson(a)}};
+  return doc.dump(2);
+}
+
+std::string SummaryJson(const ZmpAnalysis& a) {
+  json headline = json::array();
+  for (const Comparison& c : a.comparisons) {
+    if (c.scope != "all") continue;
+    headline.push_back({{"a", c.a}, {"b", c.b}, {"rms_m", Number(c.planar.rms)}, {"rms_x_m", Number(c.x.rms)},
+                        {"rms_y_m", Number(c.y.rms)}, {"samples", c.planar.samples}});
+  }
+  const json doc = {{"trial", a.trial_name}, {"samples", a.t.size()},   {"settings", SettingsJson(a)},
+                    {"counts", CountsJson(a)}, {"phases", PhasesJson(a)}, {"comparisons", headline},
+                    {"sanity", SanityJson(a)}};
+  return doc.dump(2);
+}
+
+bool WriteAnalysis(const ZmpAnalysis& a, const std::filesystem::path& dir, DiagnosticSink& sink) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) {
+    sink.Error(dir.string(), 0, 0, fmt::format("cannot make the output folder: {}", error.message()));
+    return false;
+  }
+  bool ok = WriteSeriesCsv(a, dir / "series.csv", sink);
+  ok = WriteEventsCsv(a, dir / "events.csv", sink) && ok;
+  ok = WriteIntervalsCsv(a, dir / "intervals.csv", sink) && ok;
+  ok = WriteSweepCsv(a, dir / "sweep.csv", sink) && ok;
+  std::ofstream out;
+  const std::filesystem::path metrics = dir / "metrics.json";
+  if (!OpenForWriting(metrics, out, sink)) return false;
+  out << MetricsJson(a) << '\n';
+  return Finish(out, metrics, sink) && ok;
+}
+
+}  // namespace zmpkit

@@ -1,0 +1,119 @@
+#include "analysis/comparisons.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace zmpkit {
+namespace {
+
+std::span<const double> Row(const SeriesRows& rows, Eigen::Index r) {
+  return {rows.row(r).data(), static_cast<std::size_t>(rows.cols())};
+}
+
+void Compare(ZmpAnalysis& a, const std::string& name_a, const ZmpSeries& series_a, const std::string& name_b,
+             const ZmpSeries& series_b) {
+  const std::size_t n = a.t.size();
+  std::vector<std::uint8_t> use(n);
+  auto add = [&](const std::string& scope, std::span<const std::uint8_t> mask) {
+    Comparison c;
+    c.a = name_a;
+    c.b = name_b;
+    c.scope = scope;
+    c.x = CompareSeries(Row(series_a.p, 0), Row(series_b.p, 0), a.t, mask);
+    c.y = CompareSeries(Row(series_a.p, 1), Row(series_b.p, 1), a.t, mask);
+    c.planar = CompareSeries2(Row(series_a.p, 0), Row(series_a.p, 1), Row(series_b.p, 0), Row(series_b.p, 1), a.t, mask);
+    if (scope == "all") {
+      c.lag_x = EstimateLag(Row(series_a.p, 0), Row(series_b.p, 0), a.dt, a.options.max_lag_s);
+      c.lag_y = EstimateLag(Row(series_a.p, 1), Row(series_b.p, 1), a.dt, a.options.max_lag_s);
+    }
+    a.comparisons.push_back(std::move(c));
+  };
+  add("all", {});
+  if (a.feet.empty()) return;
+  for (Phase phase : {Phase::kSingleLeft, Phase::kSingleRight, Phase::kDouble}) {
+    for (std::size_t k = 0; k < n; ++k) use[k] = a.phase[k] == phase ? 1 : 0;
+    add(std::string(ToString(phase)), use);
+  }
+}
+
+void CheckSensors(ZmpAnalysis& a) {
+  const std::size_t n = a.t.size();
+  if (a.feet.empty()) return;
+  // Vertical force balance: the feet carry m (g + z̈_CoM) whenever the robot stands on them.
+  double ratio_sum = 0.0;
+  std::size_t ratio_count = 0;
+  const double M = a.motion.total_mass;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double expected = M * (a.gravity + a.reference.com_acc(2, static_cast<Eigen::Index>(k)));
+    if (!std::isfinite(a.actual.fz_total[k]) || !(expected > 0.0)) continue;
+    ratio_sum += a.actual.fz_total[k] / expected;
+    ++ratio_count;
+  }
+  const double ratio = ratio_count > 0 ? ratio_sum / static_cast<double>(ratio_count) : std::nan("");
+  a.sanity.push_back({"vertical_force_balance", std::abs(ratio - 1.0) <= 0.05, ratio,
+                      fmt::format("mean of ΣF_z / (m (g + z̈_CoM)) over {} samples in contact; expected 1 ± 0.05 "
+                                  "(a wrong mass, sensor gain or unit shows here)", ratio_count)});
+  for (const FootAnalysis& foot : a.feet) {
+    // A sensor mounted or logged upside down reads a standing foot as a strongly negative F_z.
+    std::size_t negative = 0, finite = 0;
+    for (double fz : foot.fz) {
+      if (!std::isfinite(fz)) continue;
+      ++finite;
+      if (fz < -a.options.contact.on_threshold_N) ++negative;
+    }
+    const double fraction = finite > 0 ? static_cast<double>(negative) / static_cast<double>(finite) : 0.0;
+    a.sanity.push_back({"stance_force_sign:" + foot.geometry.sensor, fraction <= 0.01, fraction,
+                        fmt::format("fraction of samples with F_z below −{} N (the on threshold); expected ≤ 0.01",
+                                    a.options.contact.on_threshold_N)});
+    // A sensor frame turned or offset puts the CoP of a loaded foot outside its sole.
+    if (foot.geometry.sole_index < 0) continue;
+    std::size_t inside = 0, loaded = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto K = static_cast<Eigen::Index>(k);
+      if (!foot.contact.in_contact[k] || !std::isfinite(foot.cop.exact.p(0, K)) || foot.sole_W[k].empty()) continue;
+      ++loaded;
+      const double margin = SignedDistance(foot.sole_W[k], foot.cop.exact.p.col(K));
+      if (margin >= -a.options.spikes.max_outside_sole_m) ++inside;
+    }
+    const double share = loaded > 0 ? static_cast<double>(inside) / static_cast<double>(loaded) : 1.0;
+    a.sanity.push_back({"sensor_frame:" + foot.geometry.sensor, share >= 0.95, share,
+                        fmt::format("fraction of {} loaded samples whose exact CoP lies within {} m of the sole; "
+                                    "expected ≥ 0.95", loaded, a.options.spikes.max_outside_sole_m)});
+  }
+}
+
+}  // namespace
+
+void CompareAll(ZmpAnalysis& a, const Trial& trial) {
+  const char* const references[] = {"zmp_eq4", "zmp_eq4_raw", "zmp_full", "zmp_full_raw", "zmp_eq5", "zmp_eq6"};
+  std::vector<std::string> actuals;
+  if (!a.feet.empty()) actuals = {"zmp_actual", "zmp_actual_eq8"};
+  for (const std::string& actual : actuals) {
+    for (const char* reference : references) Compare(a, reference, *a.FindZmp(reference), actual, *a.FindZmp(actual));
+  }
+  for (const char* target : {"planned_zmp", "true_cop"}) {
+    const ZmpSeries* b = a.FindZmp(target);
+    if (b == nullptr) continue;
+    for (const char* reference : references) Compare(a, reference, *a.FindZmp(reference), target, *b);
+    for (const std::string& actual : actuals) Compare(a, actual, *a.FindZmp(actual), target, *b);
+  }
+  // Each foot's CoP against the simulator's true CoP of its sole, where the trial has one.
+  for (const FootAnalysis& foot : a.feet) {
+    const Channel* truth = trial.Find(Role::kTrueCop, foot.geometry.sole);
+    if (truth == nullptr || foot.geometry.sole.empty()) continue;
+    ZmpSeries true_foot;
+    true_foot.p.resize(2, static_cast<Eigen::Index>(a.t.size()));
+    for (std::size_t k = 0; k < a.t.size(); ++k) {
+      true_foot.p(0, static_cast<Eigen::Index>(k)) = truth->series.value(0, k);
+      true_foot.p(1, static_cast<Eigen::Index>(k)) = truth->series.value(1, k);
+    }
+    for (const char* form : {"cop_exact:", "cop_eq8:"}) {
+      const std::string name = form + foot.geometry.sensor;
+      Compare(a, name, *a.FindZmp(name), "true_cop:" + foot.geometry.sole, true_foot);
+    }
+  }
+  CheckSensors(a);
+}
+
+}  // namespace zmpkit

@@ -1,0 +1,124 @@
+#pragma once
+/// @file
+/// The analysis of one trial: both ZMPs (reference from motion, actual from the feet), contact,
+/// phases, support polygons and margins, spike flags, and the comparisons. `Analyze` is the one
+/// entry point; renderers, the CLI and reports read the ZmpAnalysis it returns.
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "zmpkit/analysis/actual_zmp.h"
+#include "zmpkit/analysis/contact.h"
+#include "zmpkit/analysis/differentiation.h"
+#include "zmpkit/analysis/metrics.h"
+#include "zmpkit/analysis/motion.h"
+#include "zmpkit/analysis/phases.h"
+#include "zmpkit/analysis/polygon.h"
+#include "zmpkit/analysis/reference_zmp.h"
+#include "zmpkit/analysis/spikes.h"
+#include "zmpkit/core/diagnostics.h"
+#include "zmpkit/core/trial.h"
+
+namespace zmpkit {
+
+/// Every setting that shapes the numbers; all of them travel with the outputs.
+struct AnalysisOptions {
+  /// Smoothing of the motion before differentiation (zero-phase Butterworth) and the derivatives
+  /// (Savitzky-Golay); defaults in differentiation.h (25 Hz, a cubic over 0.03 s).
+  DerivativeOptions derivatives;
+  /// Zero-phase smoothing of the foot wrenches before the CoP (off by default: the CoP is
+  /// computed from the wrench as logged).
+  ButterworthOptions wrench_lowpass{false, 20.0, 2};
+  ContactOptions contact;
+  SpikeOptions spikes;
+  /// Eq.6's constant CoM height [m]; NaN: the trial's mean CoM height above the ZMP plane.
+  double h_ref_m{std::numeric_limits<double>::quiet_NaN()};
+  /// The ZMP plane's height in world [m]; NaN: the trial's setting (the floor, z = 0, by default).
+  double plane_z_m{std::numeric_limits<double>::quiet_NaN()};
+  /// The reference ZMP is undefined below this fraction of m·g of vertical force.
+  double min_vertical_force_ratio{0.05};
+  /// Add back the weight of the mass below each foot sensor (hrpsys RemoveForceSensorLinkOffset).
+  bool compensate_mass_below_sensor{true};
+  /// Force thresholds [N] of the sensitivity sweep.
+  std::vector<double> sweep_thresholds_N{2, 5, 10, 15, 20, 30, 40, 50, 75, 100};
+  /// The lag search range for cross-correlation [s].
+  double max_lag_s{0.3};
+};
+
+/// "" or the first setting that is wrong, with its value and what is allowed.
+std::string CheckAnalysisOptions(const AnalysisOptions& options, double dt);
+
+/// A named 2-D ZMP-like series in the ZMP plane, with what it is.
+struct NamedZmp {
+  std::string name;         ///< "zmp_eq4", "cop_exact:lfsensor", ...
+  std::string description;  ///< "multi-body ZMP, point masses (Eq.4), smoothed"
+  const ZmpSeries* series{nullptr};
+};
+
+struct FootAnalysis {
+  FootGeometry geometry;
+  FootCop cop;
+  std::vector<double> fz;        ///< the vertical force in world [N] (compensated when asked)
+  ContactDetection contact;
+  std::vector<ContactEvent> events;
+  /// The sole's polygon in world per sample (empty when the foot has no sole or is unknown).
+  std::vector<Polygon2> sole_W;
+};
+
+/// One comparison of two series, per axis and in the plane, overall and per phase.
+struct Comparison {
+  std::string a, b;          ///< series names
+  std::string scope;         ///< "all", or a phase name
+  ErrorStats x, y, planar;
+  LagEstimate lag_x, lag_y;  ///< only for scope "all"
+};
+
+struct SanityCheck {
+  std::string name;     ///< "vertical_force_balance", "stance_force_sign", ...
+  bool passed{true};
+  double value{0.0};
+  std::string detail;
+};
+
+struct ZmpAnalysis {
+  std::string trial_name;
+  AnalysisOptions options;
+  std::vector<double> t;
+  double dt{0.0};
+  double plane_z{0.0};
+  double gravity{0.0};
+  int savitzky_golay_window_samples{0};
+  TrialMotion motion;
+  ReferenceZmps reference;
+  std::vector<FootAnalysis> feet;  ///< left first
+  NetZmp actual;
+  std::vector<Phase> phase;        ///< per sample (flight when the feet are unknown)
+  std::vector<PhaseInterval> phases;
+  std::vector<Step> steps;
+  std::vector<Polygon2> support_W; ///< the support polygon per sample (empty in flight)
+  /// Signed distance to the support polygon's edge (positive inside) of each series named here.
+  std::vector<std::pair<std::string, std::vector<double>>> margins;
+  std::vector<Flag> flags;
+  std::vector<std::vector<ThresholdSweepRow>> sweep;  ///< per foot
+  std::vector<Comparison> comparisons;
+  std::vector<SanityCheck> sanity;
+  /// Optional series from the trial on the analysis's terms, NaN where absent.
+  ZmpSeries planned_zmp;
+  ZmpSeries true_cop;
+  bool has_planned_zmp{false};
+  bool has_true_cop{false};
+
+  /// Every ZMP-like series by name (the outputs' and the renderers' index).
+  std::vector<NamedZmp> ZmpSeriesIndex() const;
+  const ZmpSeries* FindZmp(std::string_view name) const;
+};
+
+/// Analyses a trial. Errors (no model, no uniform time base, bad options) go to `sink` with
+/// `path` and give nullopt; notes say what was skipped (no foot sensors, no planned ZMP).
+std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& options, DiagnosticSink& sink,
+                                   const std::string& path);
+
+}  // namespace zmpkit

@@ -1,0 +1,77 @@
+#pragma once
+/// @file
+/// The robot's motion over a trial, sample by sample: every massive link's CoM, the whole-body
+/// CoM, the foot sensors' and soles' poses, and the links' spin (angular momentum about their own
+/// CoMs), from the model and the logged base pose and joint positions. This is the one place the
+/// analysis runs kinematics; everything after it works on series.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "zmpkit/analysis/differentiation.h"
+#include "zmpkit/core/diagnostics.h"
+#include "zmpkit/core/trial.h"
+#include "zmpkit/model/robot_model.h"
+
+namespace zmpkit {
+
+/// Rows are series (one coordinate over time), contiguous so filters run along them.
+using SeriesRows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// A foot as the analysis sees it: a force/torque sensor whose wrench was logged, and the sole on
+/// the sensor's link (if the model has one).
+struct FootGeometry {
+  std::string sensor;     ///< the model's sensor name, also the wrench channels' qualifier
+  std::string sole;       ///< the sole's name, empty when the model gives none
+  int sensor_index{-1};   ///< into RobotModel::sensors
+  int sole_index{-1};     ///< into RobotModel::soles, -1 when none
+  bool left{false};       ///< left of the base at the first sample (y > 0 in the base frame)
+  /// The mass below the sensor (the sensor's link, when its CoM is below the sensor) and its CoM in
+  /// the sensor frame, for RemoveForceSensorLinkOffset-style compensation.
+  double mass_below_sensor_kg{0.0};
+  Eigen::Vector3d p_ScomBelow_S{Eigen::Vector3d::Zero()};
+};
+
+struct FootMotion {
+  SeriesRows p_WS;  ///< 3 x n sensor origin [m]
+  SeriesRows R_WS;  ///< 9 x n sensor rotation, row-major entries R00 R01 ... R22
+  SeriesRows p_WF;  ///< 3 x n sole origin (NaN when the foot has no sole)
+  SeriesRows R_WF;  ///< 9 x n sole rotation
+};
+
+struct TrialMotion {
+  double dt{0.0};                    ///< the trial's sample step [s]
+  std::vector<std::uint8_t> valid;   ///< 1 where base pose and every joint position were known
+  std::size_t invalid_samples{0};
+  std::vector<int> links;            ///< the massive links, in model order
+  std::vector<double> link_mass;     ///< [kg], per entry of `links`
+  SeriesRows p_WLcom;                ///< (3 · links) x n: link k's CoM is rows 3k..3k+2
+  SeriesRows p_WCom;                 ///< 3 x n whole-body CoM
+  double total_mass{0.0};
+  /// Σ_i R_i I_i R_iᵀ ω_i [kg·m²/s], 3 x n: the links' spin, from smoothed and from raw velocities.
+  SeriesRows spin_W;
+  SeriesRows spin_raw_W;
+  std::vector<FootGeometry> feet;    ///< left foot first
+  std::vector<FootMotion> foot_motion;
+  std::string base_source;           ///< "base_position + base_rpy", "fixed", ...
+};
+
+/// The feet of a trial: the model's force/torque sensors that have both foot_force and
+/// foot_moment channels, each paired with the sole on its link; left first.
+std::vector<FootGeometry> FindFeet(const Trial& trial, const RobotModel& model);
+
+/// The sample step of a trial's time base, or an error when it is not uniform within 1 %
+/// (the filters and derivatives assume one step; resample on import).
+std::optional<double> UniformStep(const TimeBase& time, DiagnosticSink& sink, const std::string& path);
+
+/// Kinematics over every sample. Errors (no model, a joint of the model not logged, no base pose
+/// for a floating base) go to `sink` and give nullopt; samples with a masked joint or base value
+/// are invalid and NaN, and counted.
+std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differentiator& differentiator,
+                                              DiagnosticSink& sink, const std::string& path);
+
+}  // namespace zmpkit

@@ -1,0 +1,162 @@
+// Analyze end to end on a trial made in the test: zmpbot standing still on both feet, with the
+// foot wrenches statics gives. Every ZMP must be the CoM's ground projection.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "support/test_paths.h"
+#include "zmpkit/analysis/analysis.h"
+#include "zmpkit/model/kinematics.h"
+#include "zmpkit/model/loader.h"
+
+namespace zmpkit {
+namespace {
+
+constexpr double kG = 9.80665;
+
+std::shared_ptr<const RobotModel> LoadZmpbot() {
+  CollectingSink sink;
+  std::optional<RobotModel> model = LoadRobotModel(testing::Samples("robot/zmpbot.wrl"), {}, sink);
+  if (!model) return nullptr;
+  return std::make_shared<const RobotModel>(std::move(*model));
+}
+
+Channel MakeChannel(Role role, std::string qualifier, std::vector<std::string> names, Eigen::MatrixXd values) {
+  Channel c;
+  c.key = {role, std::move(qualifier)};
+  c.frame = role == Role::kFootForce || role == Role::kFootMoment ? c.key.qualifier : "W";
+  c.source = "analysis_test";
+  c.series = Series::FromValues(std::move(names), std::move(values));
+  return c;
+}
+
+// zmpbot standing with legs straight; the floor carries it on both soles with the CoPs placed so
+// their load-weighted mean is the CoM's projection. The sensors read the floor's wrench plus the
+// weight of the sole plates below them.
+struct StandingTrial {
+  Trial trial;
+  Eigen::Vector2d com_xy;
+};
+
+StandingTrial MakeStandingTrial(std::size_t n, double dt) {
+  std::shared_ptr<const RobotModel> model = LoadZmpbot();
+  KinematicsData data = MakeKinematicsData(*model);
+  const RigidTransform X_WB = DefaultBasePose(*model);
+  const std::vector<double> q(static_cast<std::size_t>(model->nq()), 0.0);
+  CalcForwardKinematics(*model, X_WB, q, data);
+  const double M = model->TotalMass();
+  const Eigen::Vector2d com = data.p_WCom.head<2>();
+
+  TrialBuilder builder("standing");
+  TimeBase time;
+  for (std::size_t k = 0; k < n; ++k) time.t.push_back(static_cast<double>(k) * dt);
+  builder.SetTime(time).SetModel(model);
+  builder.AddChannel(MakeChannel(Role::kJointPositions, "", model->CoordinateNames(),
+                                 Eigen::MatrixXd::Zero(model->nq(), static_cast<Eigen::Index>(n))));
+  builder.AddChannel(MakeChannel(Role::kBasePosition, "", {"x", "y", "z"}, X_WB.p.replicate(1, static_cast<Eigen::Index>(n))));
+  builder.AddChannel(MakeChannel(Role::kBaseRpy, "", {"roll", "pitch", "yaw"}, Eigen::MatrixXd::Zero(3, static_cast<Eigen::Index>(n))));
+
+  // Loads w_l + w_r = M g with w_l y_l + w_r y_r = M g · com_y; CoPs at (com_x, y_f) on the floor.
+  const Sensor* sensors[2] = {model->FindSensor("lfsensor"), model->FindSensor("rfsensor")};
+  Eigen::Vector3d p_WS[2];
+  for (int f = 0; f < 2; ++f) p_WS[f] = CalcSensorPose(*model, data, *sensors[f]).p;
+  const double y_l = p_WS[0].y(), y_r = p_WS[1].y();
+  const double w_l = M * kG * (com.y() - y_r) / (y_l - y_r);
+  const double loads[2] = {w_l, M * kG - w_l};
+  for (int f = 0; f < 2; ++f) {
+    const Link& foot = model->links[static_cast<std::size_t>(sensors[f]->link)];
+    const RigidTransform X_WS = CalcSensorPose(*model, data, *sensors[f]);
+    const Eigen::Vector3d c_W(com.x(), p_WS[f].y(), 0.0);
+    const Eigen::Vector3d F_floor(0.0, 0.0, loads[f]);
+    const Eigen::Vector3d weight(0.0, 0.0, -foot.mass * kG);
+    const Eigen::Vector3d p_Wplate = data.X_WL[static_cast<std::size_t>(sensors[f]->link)] * foot.p_LLcom;
+    const Eigen::Vector3d F_W = F_floor + weight;
+    const Eigen::Vector3d M_W = (c_W - X_WS.p).cross(F_floor) + (p_Wplate - X_WS.p).cross(weight);
+    builder.AddChannel(MakeChannel(Role::kFootForce, sensors[f]->name, {"x", "y", "z"},
+                                   (X_WS.R.transpose() * F_W).replicate(1, static_cast<Eigen::Index>(n))));
+    builder.AddChannel(MakeChannel(Role::kFootMoment, sensors[f]->name, {"x", "y", "z"},
+                                   (X_WS.R.transpose() * M_W).replicate(1, static_cast<Eigen::Index>(n))));
+  }
+  CollectingSink sink;
+  std::optional<Trial> trial = builder.Build(sink);
+  EXPECT_TRUE(trial.has_value());
+  return {std::move(*trial), com};
+}
+
+TEST(AnalysisTest, AStandingRobotHasEveryZmpAtItsCoMProjection) {
+  const StandingTrial standing = MakeStandingTrial(300, 0.01);
+  CollectingSink sink;
+  std::optional<ZmpAnalysis> analysis = Analyze(standing.trial, AnalysisOptions{}, sink, "standing");
+  ASSERT_TRUE(analysis.has_value());
+  EXPECT_EQ(sink.error_count(), 0u);
+  ASSERT_EQ(analysis->feet.size(), 2u);
+  EXPECT_EQ(analysis->feet[0].geometry.sensor, "lfsensor");
+  EXPECT_TRUE(analysis->feet[0].geometry.left);
+  for (const char* name : {"zmp_eq4", "zmp_eq4_raw", "zmp_full", "zmp_full_raw", "zmp_eq5", "zmp_eq6", "zmp_actual",
+                           "zmp_actual_eq8"}) {
+    const ZmpSeries* s = analysis->FindZmp(name);
+    ASSERT_NE(s, nullptr) << name;
+    EXPECT_EQ(s->undefined, 0u) << name;
+    for (Eigen::Index k = 0; k < s->p.cols(); ++k) {
+      ASSERT_NEAR(s->p(0, k), standing.com_xy.x(), 1e-9) << name << " at " << k;
+      ASSERT_NEAR(s->p(1, k), standing.com_xy.y(), 1e-9) << name << " at " << k;
+    }
+  }
+  // Both feet down the whole time: one double-support phase, no events, no flags.
+  ASSERT_EQ(analysis->phases.size(), 1u);
+  EXPECT_EQ(analysis->phases[0].phase, Phase::kDouble);
+  EXPECT_TRUE(analysis->steps.empty());
+  EXPECT_TRUE(analysis->flags.empty());
+  // The CoM is inside the hull of both soles: the margin is its distance to the nearest edge
+  // (the soles' front or back edge: zmpbot's soles are 0.22 m long around x = 0.02).
+  for (const auto& [name, margin] : analysis->margins) {
+    EXPECT_GT(margin[0], 0.05) << name;
+  }
+  for (const SanityCheck& check : analysis->sanity) EXPECT_TRUE(check.passed) << check.name << ": " << check.detail;
+  EXPECT_NEAR(analysis->sanity[0].value, 1.0, 1e-9);  // ΣF_z = m g
+}
+
+TEST(AnalysisTest, WithoutCompensationThePlatesWeightIsMissing) {
+  const StandingTrial standing = MakeStandingTrial(100, 0.01);
+  AnalysisOptions options;
+  options.compensate_mass_below_sensor = false;
+  CollectingSink sink;
+  std::optional<ZmpAnalysis> analysis = Analyze(standing.trial, options, sink, "standing");
+  ASSERT_TRUE(analysis.has_value());
+  const double M = standing.trial.model()->TotalMass();
+  const double plates = 2 * 0.1;  // zmpbot's two 0.1 kg sole plates
+  EXPECT_NEAR(analysis->actual.fz_total[50], (M - plates) * kG, 1e-9);
+}
+
+TEST(AnalysisTest, ATrialWithoutAModelIsAnError) {
+  TrialBuilder builder("no model");
+  TimeBase time;
+  time.t = {0.0, 0.01, 0.02};
+  builder.SetTime(time);
+  CollectingSink build_sink;
+  std::optional<Trial> trial = builder.Build(build_sink);
+  ASSERT_TRUE(trial);
+  CollectingSink sink;
+  EXPECT_FALSE(Analyze(*trial, AnalysisOptions{}, sink, "t.yaml").has_value());
+  ASSERT_EQ(sink.error_count(), 1u);
+  EXPECT_NE(sink.diagnostics()[0].message.find("robot model"), std::string::npos);
+}
+
+TEST(AnalysisTest, BadOptionsAndTimeBasesAreErrorsThatSayWhy) {
+  const StandingTrial standing = MakeStandingTrial(50, 0.01);
+  AnalysisOptions options;
+  options.derivatives.lowpass.cutoff_hz = 80.0;  // above Nyquist at 100 Hz
+  CollectingSink sink;
+  EXPECT_FALSE(Analyze(standing.trial, options, sink, "standing").has_value());
+  ASSERT_EQ(sink.error_count(), 1u);
+  EXPECT_NE(sink.diagnostics()[0].message.find("80"), std::string::npos) << sink.diagnostics()[0].message;
+
+  options = AnalysisOptions{};
+  options.contact.off_threshold_N = 50.0;  // above the on threshold
+  sink.Clear();
+  EXPECT_FALSE(Analyze(standing.trial, options, sink, "standing").has_value());
+  EXPECT_EQ(sink.error_count(), 1u);
+}
+
+}  // namespace
+}  // namespace zmpkit
