@@ -10,3 +10,8 @@ target_compile_definitions(kinematics_bench PRIVATE
 # Import: delimited text through a manifest (issue #4). `import_bench --rss` measures peak memory.
 add_executable(import_bench import_bench.cpp)
 target_link_libraries(import_bench PRIVATE zmpkit::core benchmark::benchmark fmt::fmt)
+
+# Analysis: one 60 s, 1 kHz SampleRobot trial through Analyze (issue #5).
+add_executable(analysis_bench analysis_bench.cpp)
+target_link_libraries(analysis_bench PRIVATE zmpkit::core benchmark::benchmark)
+target_compile_definitions(analysis_bench PRIVATE ZMPKIT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

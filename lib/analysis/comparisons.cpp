@@ -1,6 +1,8 @@
 #include "analysis/comparisons.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -9,6 +11,36 @@ namespace {
 
 std::span<const double> Row(const SeriesRows& rows, Eigen::Index r) {
   return {rows.row(r).data(), static_cast<std::size_t>(rows.cols())};
+}
+
+// The lag of a behind b: cross-correlation is O(n·L), too slow at 1 kHz over ±0.3 s (600 lags),
+// so search block means at about 100 Hz first, then refine at the full rate around the coarse peak.
+LagEstimate EstimateLagCoarseToFine(std::span<const double> a, std::span<const double> b, double dt, double max_lag_s) {
+  const auto block = static_cast<std::size_t>(std::max(1.0, std::floor(0.01 / dt)));
+  if (block == 1) return EstimateLag(a, b, dt, max_lag_s);
+  auto decimate = [block](std::span<const double> x) {
+    std::vector<double> out(x.size() / block);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      double sum = 0.0;
+      for (std::size_t j = 0; j < block; ++j) sum += x[i * block + j];  // NaN anywhere makes the block NaN
+      out[i] = sum / static_cast<double>(block);
+    }
+    return out;
+  };
+  const std::vector<double> a_coarse = decimate(a), b_coarse = decimate(b);
+  const LagEstimate coarse = EstimateLag(a_coarse, b_coarse, dt * static_cast<double>(block), max_lag_s);
+  if (!std::isfinite(coarse.lag_s)) return coarse;
+  // a(t) ≈ b(t − lag): shift b by the coarse lag, then find the remainder at full rate.
+  const auto shift = static_cast<std::ptrdiff_t>(std::lround(coarse.lag_s / dt));
+  const auto n = static_cast<std::ptrdiff_t>(b.size());
+  std::vector<double> b_shifted(b.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    if (k - shift >= 0 && k - shift < n) b_shifted[static_cast<std::size_t>(k)] = b[static_cast<std::size_t>(k - shift)];
+  }
+  // The coarse peak is interpolated to a tenth of a block or better: ±3 samples cover the rest.
+  LagEstimate fine = EstimateLag(a, b_shifted, dt, 3.5 * dt);
+  if (std::isfinite(fine.lag_s)) fine.lag_s += static_cast<double>(shift) * dt;
+  return fine;
 }
 
 void Compare(ZmpAnalysis& a, const std::string& name_a, const ZmpSeries& series_a, const std::string& name_b,
@@ -24,8 +56,8 @@ void Compare(ZmpAnalysis& a, const std::string& name_a, const ZmpSeries& series_
     c.y = CompareSeries(Row(series_a.p, 1), Row(series_b.p, 1), a.t, mask);
     c.planar = CompareSeries2(Row(series_a.p, 0), Row(series_a.p, 1), Row(series_b.p, 0), Row(series_b.p, 1), a.t, mask);
     if (scope == "all") {
-      c.lag_x = EstimateLag(Row(series_a.p, 0), Row(series_b.p, 0), a.dt, a.options.max_lag_s);
-      c.lag_y = EstimateLag(Row(series_a.p, 1), Row(series_b.p, 1), a.dt, a.options.max_lag_s);
+      c.lag_x = EstimateLagCoarseToFine(Row(series_a.p, 0), Row(series_b.p, 0), a.dt, a.options.max_lag_s);
+      c.lag_y = EstimateLagCoarseToFine(Row(series_a.p, 1), Row(series_b.p, 1), a.dt, a.options.max_lag_s);
     }
     a.comparisons.push_back(std::move(c));
   };

@@ -212,13 +212,13 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
     differentiator.Derivative({q.row(j).data(), n}, 1, {qdot.row(j).data(), n});
     differentiator.RawDerivative({q.row(j).data(), n}, 1, {qdot_raw.row(j).data(), n});
   }
-  SeriesRows p_dot, rpy_dot, p_dot_raw, rpy_dot_raw;
+  // The base's angular velocity from its angles' rates (the spin needs no linear velocity).
+  SeriesRows rpy_dot, rpy_dot_raw;
   if (!base->fixed) {
-    p_dot.resize(3, N); rpy_dot.resize(3, N); p_dot_raw.resize(3, N); rpy_dot_raw.resize(3, N);
+    rpy_dot.resize(3, N);
+    rpy_dot_raw.resize(3, N);
     for (int i = 0; i < 3; ++i) {
-      differentiator.Derivative({base->p.row(i).data(), n}, 1, {p_dot.row(i).data(), n});
       differentiator.Derivative({base->rpy.row(i).data(), n}, 1, {rpy_dot.row(i).data(), n});
-      differentiator.RawDerivative({base->p.row(i).data(), n}, 1, {p_dot_raw.row(i).data(), n});
       differentiator.RawDerivative({base->rpy.row(i).data(), n}, 1, {rpy_dot_raw.row(i).data(), n});
     }
   }
@@ -243,21 +243,33 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   }
 
   KinematicsData data = MakeKinematicsData(model);
-  std::vector<double> q_k(static_cast<std::size_t>(nq)), qdot_k(static_cast<std::size_t>(nq));
+  std::vector<double> q_k(static_cast<std::size_t>(nq));
   RigidTransform X_WB = DefaultBasePose(model);
-  // Σ R I Rᵀ ω over the links, for one set of velocities.
-  auto spin = [&](const Eigen::Vector3d& v_WB, const Eigen::Vector3d& w_WB, const SeriesRows& rates, Eigen::Index k) {
-    for (Eigen::Index j = 0; j < nq; ++j) qdot_k[static_cast<std::size_t>(j)] = rates(j, k);
-    GeneralizedVelocity velocity;
-    velocity.v_WB_W = v_WB;
-    velocity.w_WB_W = w_WB;
-    velocity.qdot = qdot_k;
-    CalcLinkVelocities(model, velocity, data);
+  // The links' spin Σ R I Rᵀ ω needs only angular velocities: ω_i = ω_parent + axis_W q̇ for a
+  // revolute joint, with axis_W = R_WP (R_PJ axis_J) (turning about an axis leaves it in place).
+  // A pass of its own, without the CoM velocities CalcLinkVelocities also makes.
+  const std::size_t nl = model.links.size();
+  std::vector<Eigen::Vector3d> axis_P(nl, Eigen::Vector3d::Zero());
+  std::vector<int> rate_index(nl, -1);
+  for (std::size_t i = 0; i < nl; ++i) {
+    const Joint& joint = model.links[i].joint;
+    axis_P[i] = joint.X_PJ.R * joint.axis_J;
+    if (joint.type == JointType::kRevolute && joint.q_index >= 0) rate_index[i] = joint.q_index;
+  }
+  std::vector<Eigen::Vector3d> w_WL(nl);
+  auto spin = [&](const Eigen::Vector3d& w_WB, const SeriesRows& rates, Eigen::Index k) {
+    const bool free = model.links[0].joint.type == JointType::kFree;
+    w_WL[0] = free ? w_WB : Eigen::Vector3d::Zero();
+    for (std::size_t i = 1; i < nl; ++i) {
+      const auto parent = static_cast<std::size_t>(model.links[i].parent);
+      w_WL[i] = w_WL[parent];
+      if (rate_index[i] >= 0) w_WL[i] += (data.X_WL[parent].R * axis_P[i]) * rates(rate_index[i], k);
+    }
     Eigen::Vector3d total = Eigen::Vector3d::Zero();
     for (int link : motion.links) {
       const auto l = static_cast<std::size_t>(link);
       const Eigen::Matrix3d& R = data.X_WL[l].R;
-      total += R * (model.links[l].I_Lcom_L * (R.transpose() * data.w_WL_W[l]));
+      total.noalias() += R * (model.links[l].I_Lcom_L * (R.transpose() * w_WL[l]));
     }
     return total;
   };
@@ -296,16 +308,13 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
     }
     // The links' spin needs velocities: smoothed and raw. A sample whose rates are unknown (the
     // ends of a masked run) keeps NaN.
-    Eigen::Vector3d v_WB = Eigen::Vector3d::Zero(), w_WB = Eigen::Vector3d::Zero();
-    Eigen::Vector3d v_WB_raw = v_WB, w_WB_raw = w_WB;
+    Eigen::Vector3d w_WB = Eigen::Vector3d::Zero(), w_WB_raw = Eigen::Vector3d::Zero();
     if (!base->fixed) {
-      v_WB = p_dot.col(K);
       w_WB = RpyRateToAngularVelocity(base->rpy.col(K), rpy_dot.col(K));
-      v_WB_raw = p_dot_raw.col(K);
       w_WB_raw = RpyRateToAngularVelocity(base->rpy.col(K), rpy_dot_raw.col(K));
     }
-    motion.spin_W.col(K) = spin(v_WB, w_WB, qdot, K);
-    motion.spin_raw_W.col(K) = spin(v_WB_raw, w_WB_raw, qdot_raw, K);
+    motion.spin_W.col(K) = spin(w_WB, qdot, K);
+    motion.spin_raw_W.col(K) = spin(w_WB_raw, qdot_raw, K);
   }
   return motion;
 }

@@ -20,7 +20,8 @@ std::vector<Flag> FlagJumps(std::string_view series, const SeriesRows& p, double
   const auto n = static_cast<std::size_t>(p.cols());
   for (std::size_t k = 0; k + 1 < n; ++k) {
     const auto K = static_cast<Eigen::Index>(k);
-    const double speed = std::hypot(p(0, K + 1) - p(0, K), p(1, K + 1) - p(1, K)) / dt;
+    const double dx = p(0, K + 1) - p(0, K), dy = p(1, K + 1) - p(1, K);
+    const double speed = std::sqrt(dx * dx + dy * dy) / dt;  // hypot's overflow care costs 5x here
     if (!(speed > max_speed_mps)) continue;  // NaN steps are masked samples, not jumps
     // Both ends of a jump are suspect: the spike's sample and the one it leaves from.
     if (!flags.empty() && flags.back().samples.end >= k) {
