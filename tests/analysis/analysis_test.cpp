@@ -158,5 +158,92 @@ TEST(AnalysisTest, BadOptionsAndTimeBasesAreErrorsThatSayWhy) {
   EXPECT_EQ(sink.error_count(), 1u);
 }
 
+// A copy of a trial with one channel changed or left out, for the corrupt-input cases.
+Trial Rebuilt(const Trial& trial, Role drop, const TimeBase* time = nullptr, std::string_view drop_component = {}) {
+  TrialBuilder builder(trial.name());
+  builder.SetTime(time ? *time : trial.time()).SetSettings(trial.settings()).SetModel(trial.model());
+  for (const Channel& c : trial.channels()) {
+    if (c.key.role == drop && drop_component.empty()) continue;
+    if (c.key.role == drop) {
+      // Keep every component but one.
+      std::vector<std::string> names;
+      std::vector<std::size_t> keep;
+      for (std::size_t i = 0; i < c.series.components(); ++i) {
+        if (c.series.component_names()[i] == drop_component) continue;
+        names.push_back(c.series.component_names()[i]);
+        keep.push_back(i);
+      }
+      Eigen::MatrixXd values(keep.size(), c.series.size());
+      for (std::size_t r = 0; r < keep.size(); ++r) values.row(static_cast<Eigen::Index>(r)) = c.series.values().row(static_cast<Eigen::Index>(keep[r]));
+      builder.AddChannel(MakeChannel(c.key.role, c.key.qualifier, names, values));
+      continue;
+    }
+    builder.AddChannel(c);
+  }
+  CollectingSink sink;
+  return std::move(*builder.Build(sink));
+}
+
+TEST(AnalysisTest, CorruptTrialsAreErrorsThatNameWhatIsMissing) {
+  const StandingTrial standing = MakeStandingTrial(60, 0.01);
+  struct Case {
+    const char* what;
+    Trial trial;
+    const char* expected;
+  };
+  TimeBase uneven = standing.trial.time();
+  uneven.t[30] += 0.004;  // one step of 14 ms, one of 6 ms among 10 ms steps
+  std::vector<Case> cases;
+  cases.push_back({"a joint not logged", Rebuilt(standing.trial, Role::kJointPositions, nullptr, "RLEG_KNEE_P"), "RLEG_KNEE_P"});
+  cases.push_back({"no base pose", Rebuilt(standing.trial, Role::kBasePosition), "base position"});
+  cases.push_back({"no joint positions", Rebuilt(standing.trial, Role::kJointPositions), "no joint positions"});
+  cases.push_back({"an uneven time base", Rebuilt(standing.trial, Role::kOther, &uneven), "not uniform"});
+  for (Case& c : cases) {
+    CollectingSink sink;
+    EXPECT_FALSE(Analyze(c.trial, AnalysisOptions{}, sink, "t.yaml").has_value()) << c.what;
+    ASSERT_EQ(sink.error_count(), 1u) << c.what;
+    EXPECT_NE(sink.diagnostics()[0].message.find(c.expected), std::string::npos) << c.what << ": " << sink.diagnostics()[0].message;
+    EXPECT_EQ(sink.diagnostics()[0].path, "t.yaml");
+  }
+}
+
+TEST(AnalysisTest, MaskedSamplesAreNaNAndCountedNotDropped) {
+  // Two masked joint samples and a masked force sample: the motion is NaN there (and counted), the
+  // reference ZMP is NaN there, and the foot's force is unknown there; nothing else moves.
+  const StandingTrial standing = MakeStandingTrial(100, 0.01);
+  TrialBuilder builder("masked");
+  builder.SetTime(standing.trial.time()).SetModel(standing.trial.model());
+  for (const Channel& c : standing.trial.channels()) {
+    Channel copy = c;
+    if (c.key.role == Role::kJointPositions) { copy.series.Mask(3, 40); copy.series.Mask(3, 41); }
+    if (c.key.role == Role::kFootForce && c.key.qualifier == "lfsensor") copy.series.Mask(2, 70);
+    builder.AddChannel(std::move(copy));
+  }
+  CollectingSink build_sink;
+  const Trial trial = *builder.Build(build_sink);
+  CollectingSink sink;
+  std::optional<ZmpAnalysis> a = Analyze(trial, AnalysisOptions{}, sink, "masked");
+  ASSERT_TRUE(a.has_value());
+  EXPECT_EQ(a->motion.invalid_samples, 2u);
+  EXPECT_EQ(sink.warning_count(), 1u);  // the masked motion samples, counted where the user sees them
+  EXPECT_TRUE(std::isnan(a->reference.eq4.p(0, 40)));
+  EXPECT_TRUE(std::isnan(a->reference.eq4_raw.p(0, 41)));
+  EXPECT_GE(a->reference.eq4.undefined, 2u);
+  EXPECT_NEAR(a->reference.eq4.p(0, 20), standing.com_xy.x(), 1e-9);
+  // The force in world needs the foot's pose too: the two masked joint samples and the masked force.
+  EXPECT_EQ(a->feet[0].contact.unknown_samples, 3u);
+  EXPECT_EQ(a->feet[1].contact.unknown_samples, 2u);
+  EXPECT_TRUE(std::isnan(a->actual.exact.p(0, 70)));  // a foot in contact with an unknown wrench
+  EXPECT_NEAR(a->actual.exact.p(0, 69), standing.com_xy.x(), 1e-9);
+}
+
+TEST(AnalysisTest, ATrialOfOneSampleIsAnError) {
+  const StandingTrial standing = MakeStandingTrial(1, 0.01);
+  CollectingSink sink;
+  EXPECT_FALSE(Analyze(standing.trial, AnalysisOptions{}, sink, "one.yaml").has_value());
+  ASSERT_EQ(sink.error_count(), 1u);
+  EXPECT_NE(sink.diagnostics()[0].message.find("1 sample"), std::string::npos) << sink.diagnostics()[0].message;
+}
+
 }  // namespace
 }  // namespace zmpkit
