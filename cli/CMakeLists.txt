@@ -5,10 +5,11 @@ add_executable(zmpkit_cli
   model_info.cpp
   info.cpp export.cpp  # zmpkit info / export (importers)
   simulate.cpp  # zmpkit simulate (samples/sim)
-  analyze.cpp  # zmpkit analyze (lib/analysis)
+  analyze.cpp analysis_options.cpp  # zmpkit analyze (lib/analysis)
+  figures.cpp  # zmpkit figures (lib/render)
 )
 set_target_properties(zmpkit_cli PROPERTIES OUTPUT_NAME zmpkit)
 target_include_directories(zmpkit_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(zmpkit_cli PRIVATE ZMPKIT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(zmpkit_cli PRIVATE zmpkit::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(zmpkit_cli PRIVATE zmpkit::core zmpkit::render CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_link_libraries(zmpkit_cli PRIVATE zmpkit_sim)  # zmpkit simulate

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   RegisterIoVerbs(app, runner);
   RegisterSimulateVerb(app, runner);
   RegisterAnalyzeVerb(app, runner);
+  RegisterFiguresVerb(app, runner);
 
   try {
     app.parse(argc, argv);

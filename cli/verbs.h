@@ -14,5 +14,6 @@ void RegisterModelVerbs(CLI::App& app, VerbRunner& runner);
 void RegisterIoVerbs(CLI::App& app, VerbRunner& runner);  ///< `zmpkit info`, `zmpkit export` (info.cpp)
 void RegisterSimulateVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit simulate` (simulate.cpp, samples/sim)
 void RegisterAnalyzeVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit analyze` (analyze.cpp, lib/analysis)
+void RegisterFiguresVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit figures` (figures.cpp, lib/render)
 
 }  // namespace zmpkit::cli

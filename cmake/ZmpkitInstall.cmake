@@ -2,7 +2,7 @@
 # find_package(zmpkit) and link zmpkit::core (tests/find-package/ is such a consumer).
 include(CMakePackageConfigHelpers)
 
-install(TARGETS zmpkit_core zmpkit_build_flags EXPORT zmpkitTargets
+install(TARGETS zmpkit_core zmpkit_render zmpkit_build_flags EXPORT zmpkitTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -15,6 +15,8 @@ packages=(
   libtinyxml2-dev                               # line numbers for URDF diagnostics
   libyaml-cpp-dev                               # trial manifests
   libfast-float-dev                             # fast number parsing in the importers
+  libcairo2-dev fonts-dejavu-core               # figures: 2-D vector graphics with real fonts (PNG, PDF, SVG)
+  poppler-utils                                 # tests: pdffonts checks the figures' PDFs embed no Type 3 font
   libgtest-dev libgmock-dev libbenchmark-dev    # tests and benchmarks
   clang libclang-rt-14-dev                      # libFuzzer targets of the importers (scripts/run-fuzzers.sh)
 )

@@ -63,8 +63,8 @@ FootCop ComputeFootCop(const Channel& force, const Channel& moment, const FootGe
   cop.exact_unmasked = NaNSeries(n);
   for (std::size_t k = 0; k < n; ++k) {
     const auto K = static_cast<Eigen::Index>(k);
-    Eigen::Vector3d F_S = force.series.sample(k);
-    Eigen::Vector3d M_S = moment.series.sample(k);
+    Eigen::Vector3d F_S = force.series.values().col(K);  // not sample(k), which allocates
+    Eigen::Vector3d M_S = moment.series.values().col(K);
     const Eigen::Vector3d p_WS = foot_motion.p_WS.col(K);
     if (!F_S.allFinite() || !M_S.allFinite() || !p_WS.allFinite()) continue;
     const Eigen::Matrix3d R_WS = RotationAt(foot_motion.R_WS, K);

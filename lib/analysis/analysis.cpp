@@ -30,20 +30,21 @@ ZmpSeries PointChannel(const Channel& channel) {
   return s;
 }
 
-// The wrench channels smoothed by a zero-phase low-pass, when the options ask for it.
-Channel SmoothedChannel(const Channel& channel, const std::vector<SecondOrderSection>& lowpass) {
-  Channel out = channel;
-  if (lowpass.empty()) return out;
-  const std::size_t n = channel.series.size();
-  Eigen::MatrixXd values(channel.series.components(), n);
+// A wrench channel as the CoP reads it: the logged one, or when the options ask for smoothing, a
+// zero-phase low-passed copy made in `smoothed`.
+const Channel& WrenchChannel(const Channel& logged, const std::vector<SecondOrderSection>& lowpass, Channel& smoothed) {
+  if (lowpass.empty()) return logged;
+  const std::size_t n = logged.series.size();
+  Eigen::MatrixXd values(logged.series.components(), n);
   std::vector<double> row(n), smooth(n);
-  for (std::size_t c = 0; c < channel.series.components(); ++c) {
-    for (std::size_t k = 0; k < n; ++k) row[k] = channel.series.value(c, k);
+  for (std::size_t c = 0; c < logged.series.components(); ++c) {
+    for (std::size_t k = 0; k < n; ++k) row[k] = logged.series.value(c, k);
     FiltFilt(lowpass, row, smooth);
     for (std::size_t k = 0; k < n; ++k) values(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(k)) = smooth[k];
   }
-  out.series = Series::FromValues(channel.series.component_names(), std::move(values));
-  return out;
+  smoothed = Channel{logged.key, logged.frame, logged.source,
+                     Series::FromValues(logged.series.component_names(), std::move(values))};
+  return smoothed;
 }
 
 std::vector<Polygon2> SolePolygonsInWorld(const RobotModel& model, const FootGeometry& foot, const FootMotion& motion) {
@@ -185,8 +186,11 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
   for (std::size_t f = 0; f < a.motion.feet.size(); ++f) {
     FootAnalysis foot;
     foot.geometry = a.motion.feet[f];
-    const Channel force = SmoothedChannel(*trial.Find(Role::kFootForce, foot.geometry.sensor), wrench_lowpass);
-    const Channel moment = SmoothedChannel(*trial.Find(Role::kFootMoment, foot.geometry.sensor), wrench_lowpass);
+    Channel smoothed_force, smoothed_moment;
+    const Channel& force =
+        WrenchChannel(*trial.Find(Role::kFootForce, foot.geometry.sensor), wrench_lowpass, smoothed_force);
+    const Channel& moment =
+        WrenchChannel(*trial.Find(Role::kFootMoment, foot.geometry.sensor), wrench_lowpass, smoothed_moment);
     foot.cop = ComputeFootCop(force, moment, foot.geometry, a.motion.foot_motion[f], actual_options);
     foot.fz.resize(n);
     for (std::size_t k = 0; k < n; ++k) foot.fz[k] = foot.cop.F_W(2, static_cast<Eigen::Index>(k));
@@ -205,13 +209,19 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
     sink.Note(path, 0, 0, "the trial has no foot force/torque channels matching the model's sensors: the actual ZMP, "
                           "contact, phases and support polygons are skipped");
   }
+  // ComputeNetZmp takes the feet's CoPs and contacts side by side: they are moved there and back,
+  // not copied (a foot's CoP series are megabytes).
   std::vector<FootCop> cops;
   std::vector<std::vector<std::uint8_t>> contact_flags;
-  for (const FootAnalysis& foot : a.feet) {
-    cops.push_back(foot.cop);
-    contact_flags.push_back(foot.contact.in_contact);
+  for (FootAnalysis& foot : a.feet) {
+    cops.push_back(std::move(foot.cop));
+    contact_flags.push_back(std::move(foot.contact.in_contact));
   }
   a.actual = ComputeNetZmp(cops, a.motion.foot_motion, contact_flags, a.plane_z);
+  for (std::size_t f = 0; f < a.feet.size(); ++f) {
+    a.feet[f].cop = std::move(cops[f]);
+    a.feet[f].contact.in_contact = std::move(contact_flags[f]);
+  }
 
   // Phases and steps.
   const std::vector<std::uint8_t> none(n, 0);

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/vector_clones.h"
 #include "zmpkit/core/assert.h"
 
 namespace zmpkit {
@@ -36,21 +37,22 @@ struct Line {
   double slope;
 };
 
-// Least squares over the first `length` samples. Centred sums: indices and values near their
-// means, so a large offset does not cancel the slope away.
-Line FitLine(std::span<const double> samples, std::size_t length) {
-  const std::size_t m = std::min(length, samples.size());
-  ZMPKIT_DEMAND(m > 0);
+// Least squares over the first `length` samples of a series read `stride` apart (negative: from
+// its end backwards). Centred sums: indices and values near their means, so a large offset does
+// not cancel the slope away.
+Line FitLine(const double* first, std::ptrdiff_t stride, std::size_t length) {
+  ZMPKIT_DEMAND(length > 0);
+  const auto at = [&](std::size_t i) { return first[static_cast<std::ptrdiff_t>(i) * stride]; };
   double mean = 0.0;
-  for (std::size_t i = 0; i < m; ++i) mean += samples[i];
-  mean /= static_cast<double>(m);
-  if (m < 2) return {mean, 0.0};
-  const double centre = static_cast<double>(m - 1) / 2.0;
+  for (std::size_t i = 0; i < length; ++i) mean += at(i);
+  mean /= static_cast<double>(length);
+  if (length < 2) return {mean, 0.0};
+  const double centre = static_cast<double>(length - 1) / 2.0;
   double covariance = 0.0;
   double spread = 0.0;
-  for (std::size_t i = 0; i < m; ++i) {
+  for (std::size_t i = 0; i < length; ++i) {
     const double offset = static_cast<double>(i) - centre;
-    covariance += offset * (samples[i] - mean);
+    covariance += offset * (at(i) - mean);
     spread += offset * offset;
   }
   const double slope = covariance / spread;
@@ -78,23 +80,100 @@ SteadyLine SteadyResponse(const SecondOrderSection& s, Line input) {
   return {output, s.b1 * x(-1) - s.a1 * y(-1) + s.b2 * x(-2) - s.a2 * y(-2), s.b2 * x(-1) - s.a2 * y(-1)};
 }
 
-// One causal pass through every section, in place, each started in its steady state for the line
-// fitted to the pass's first `fit_length` inputs.
-void FilterPass(std::span<const SecondOrderSection> sections, std::span<double> signal, std::size_t fit_length) {
-  Line input = FitLine(signal, fit_length);
+// `Lanes` padded signals of one length side by side, sample k of lane l at data[k * Lanes + l].
+// One signal's recursion is a chain of dependent multiply-adds, each waiting for the last; the
+// lanes' chains are independent, so running them together keeps the CPU busy (and each lane
+// still sees exactly the operations it would alone).
+template <std::size_t Lanes>
+struct InterleavedSignals {
+  double* data;
+  std::size_t length;  // samples per lane
+};
+
+// One causal pass through every section, in place, forward or (backward) from the last sample
+// to the first, each lane started in its steady state for the line fitted to the first
+// `fit_length` inputs that pass sees.
+template <std::size_t Lanes>
+ZMPKIT_VECTOR_CLONES void FilterPass(std::span<const SecondOrderSection> sections, InterleavedSignals<Lanes> signals,
+                                     std::size_t fit_length, bool backward) {
+  const std::size_t n = signals.length;
+  const auto step = static_cast<std::ptrdiff_t>(Lanes) * (backward ? -1 : 1);
+  double* const first = backward ? signals.data + (n - 1) * Lanes : signals.data;
+  Line input[Lanes];
+  for (std::size_t l = 0; l < Lanes; ++l) input[l] = FitLine(first + l, step, std::min(fit_length, n));
   for (const SecondOrderSection& s : sections) {
-    const SteadyLine start = SteadyResponse(s, input);
-    double z1 = start.z1;
-    double z2 = start.z2;
-    for (double& sample : signal) {
-      const double in = sample;
-      const double out = s.b0 * in + z1;
-      z1 = s.b1 * in - s.a1 * out + z2;
-      z2 = s.b2 * in - s.a2 * out;
-      sample = out;
+    double z1[Lanes], z2[Lanes];
+    for (std::size_t l = 0; l < Lanes; ++l) {
+      const SteadyLine start = SteadyResponse(s, input[l]);
+      z1[l] = start.z1;
+      z2[l] = start.z2;
+      input[l] = start.output;
     }
-    input = start.output;
+    double* sample = first;
+    for (std::size_t k = 0; k < n; ++k, sample += step) {
+      for (std::size_t l = 0; l < Lanes; ++l) {
+        const double in = sample[l];
+        const double out = s.b0 * in + z1[l];
+        z1[l] = s.b1 * in - s.a1 * out + z2[l];
+        z2[l] = s.b2 * in - s.a2 * out;
+        sample[l] = out;
+      }
+    }
   }
+}
+
+// The odd reflection about a run's end samples that FiltFilt pads with, clipped to the run.
+std::size_t PadLength(std::span<const SecondOrderSection> sections, std::size_t run_length) {
+  return std::min(3 * (2 * sections.size() + 1), run_length - 1);
+}
+
+// Zero-phase filtering of `Lanes` finite runs of one length n >= 2 (FiltFilt's documented
+// edges), through the interleaved `work` space.
+template <std::size_t Lanes>
+void FiltFiltLanes(std::span<const SecondOrderSection> sections, const std::span<const double> (&runs)[Lanes],
+                   const std::span<double> (&outs)[Lanes], std::vector<double>& work) {
+  const std::size_t n = runs[0].size();
+  const std::size_t pad = PadLength(sections, n);
+  const std::size_t padded = n + 2 * pad;
+  work.resize(padded * Lanes);
+  for (std::size_t l = 0; l < Lanes; ++l) {
+    // Odd reflection about the end samples continues a line as that line, which is what lets the
+    // steady-state start below see the signal's own trend.
+    const std::span<const double> run = runs[l];
+    double* const lane = work.data() + l;
+    for (std::size_t k = 0; k < pad; ++k) lane[k * Lanes] = 2.0 * run[0] - run[pad - k];
+    for (std::size_t k = 0; k < n; ++k) lane[(pad + k) * Lanes] = run[k];
+    for (std::size_t k = 1; k <= pad; ++k) lane[(pad + n - 1 + k) * Lanes] = 2.0 * run[n - 1] - run[n - 1 - k];
+  }
+  // The pad alone (forward: 2 x[0] - x[pad..1]): it lies on one line whenever the run's first
+  // samples do, whatever the noise on x[0], which only shifts it. The end sample itself sits off
+  // that line by its noise, so fitting through it (or across it into the run) would turn that
+  // noise into a slope, and the slope times the group delay into an edge transient. Two samples
+  // at least, so that a run of two still has a slope.
+  const std::size_t fit_length = std::max<std::size_t>(pad, 2);
+  const InterleavedSignals<Lanes> signals{work.data(), padded};
+  FilterPass<Lanes>(sections, signals, fit_length, false);
+  FilterPass<Lanes>(sections, signals, fit_length, true);
+  for (std::size_t l = 0; l < Lanes; ++l) {
+    for (std::size_t k = 0; k < n; ++k) outs[l][k] = work[(pad + k) * Lanes + l];
+  }
+}
+
+// How many rows FiltFiltRows filters together.
+constexpr std::size_t kFiltFiltLanes = 4;
+
+// Rows x[batch[l]] into out[batch[l]], finite throughout and of one length, as lanes.
+template <std::size_t Lanes>
+void FiltFiltBatch(std::span<const SecondOrderSection> sections, std::span<const std::span<const double>> x,
+                   std::span<const std::span<double>> out, std::span<const std::size_t> batch,
+                   std::vector<double>& work) {
+  std::span<const double> runs[Lanes];
+  std::span<double> outs[Lanes];
+  for (std::size_t l = 0; l < Lanes; ++l) {
+    runs[l] = x[batch[l]];
+    outs[l] = out[batch[l]];
+  }
+  FiltFiltLanes<Lanes>(sections, runs, outs, work);
 }
 
 }  // namespace
@@ -140,28 +219,41 @@ std::vector<SecondOrderSection> DesignButterworthLowPass(int order, double cutof
 }
 
 void FiltFilt(std::span<const SecondOrderSection> sections, std::span<const double> x, std::span<double> out) {
-  const std::size_t wanted_pad = 3 * (2 * sections.size() + 1);
+  std::vector<double> work;
   ApplyPerFiniteRun(x, out, 2, [&](std::span<const double> run, std::span<double> run_out) {
-    const std::size_t n = run.size();
-    const std::size_t pad = std::min(wanted_pad, n - 1);
-    // Odd reflection about the end samples continues a line as that line, which is what lets the
-    // steady-state start below see the signal's own trend.
-    std::vector<double> padded(n + 2 * pad);
-    for (std::size_t k = 0; k < pad; ++k) padded[k] = 2.0 * run[0] - run[pad - k];
-    std::copy(run.begin(), run.end(), padded.begin() + static_cast<std::ptrdiff_t>(pad));
-    for (std::size_t k = 1; k <= pad; ++k) padded[pad + n - 1 + k] = 2.0 * run[n - 1] - run[n - 1 - k];
-    // The pad alone (forward: 2 x[0] - x[pad..1]): it lies on one line whenever the run's first
-    // samples do, whatever the noise on x[0], which only shifts it. The end sample itself sits off
-    // that line by its noise, so fitting through it (or across it into the run) would turn that
-    // noise into a slope, and the slope times the group delay into an edge transient. Two samples
-    // at least, so that a run of two still has a slope.
-    const std::size_t fit_length = std::max<std::size_t>(pad, 2);
-    FilterPass(sections, padded, fit_length);
-    std::reverse(padded.begin(), padded.end());
-    FilterPass(sections, padded, fit_length);
-    std::reverse(padded.begin(), padded.end());
-    std::copy_n(padded.begin() + static_cast<std::ptrdiff_t>(pad), n, run_out.begin());
+    FiltFiltLanes<1>(sections, {run}, {run_out}, work);
   });
+}
+
+void FiltFiltRows(std::span<const SecondOrderSection> sections, std::span<const std::span<const double>> x,
+                  std::span<const std::span<double>> out) {
+  ZMPKIT_DEMAND_MSG(x.size() == out.size(), "one output row per input row");
+  std::vector<double> work;
+  // Rows finite throughout are one run each: they go kFiltFiltLanes at a time. Any other row (a
+  // masked sample, too short) takes FiltFilt's run-by-run path.
+  std::vector<std::size_t> batch;
+  static_assert(kFiltFiltLanes == 4, "the switch below has a case for each batch size");
+  const auto flush = [&] {
+    switch (batch.size()) {
+      case 0: break;
+      case 1: FiltFiltBatch<1>(sections, x, out, batch, work); break;
+      case 2: FiltFiltBatch<2>(sections, x, out, batch, work); break;
+      case 3: FiltFiltBatch<3>(sections, x, out, batch, work); break;
+      default: FiltFiltBatch<kFiltFiltLanes>(sections, x, out, batch, work); break;
+    }
+    batch.clear();
+  };
+  for (std::size_t r = 0; r < x.size(); ++r) {
+    ZMPKIT_DEMAND_MSG(out[r].size() == x[r].size(), "output length differs from input");
+    if (sections.empty() || x[r].size() < 2 || !AllFinite(x[r])) {
+      FiltFilt(sections, x[r], out[r]);
+      continue;
+    }
+    if (!batch.empty() && x[batch[0]].size() != x[r].size()) flush();
+    batch.push_back(r);
+    if (batch.size() == kFiltFiltLanes) flush();
+  }
+  flush();
 }
 
 double ButterworthMagnitude(std::span<const SecondOrderSection> sections, double f_hz, double sample_rate_hz) {

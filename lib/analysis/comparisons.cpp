@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <iterator>
 #include <limits>
+#include <span>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -43,30 +47,43 @@ LagEstimate EstimateLagCoarseToFine(std::span<const double> a, std::span<const d
   return fine;
 }
 
-void Compare(ZmpAnalysis& a, const std::string& name_a, const ZmpSeries& series_a, const std::string& name_b,
-             const ZmpSeries& series_b) {
-  const std::size_t n = a.t.size();
-  std::vector<std::uint8_t> use(n);
-  auto add = [&](const std::string& scope, std::span<const std::uint8_t> mask) {
+// The phases each comparison is also made in, in the order they are reported after "all".
+constexpr Phase kComparedPhases[] = {Phase::kSingleLeft, Phase::kSingleRight, Phase::kDouble};
+
+// Each sample's index into kComparedPhases (flight: none, past the end).
+std::vector<std::uint8_t> ComparedPhaseOf(std::span<const Phase> phase) {
+  std::vector<std::uint8_t> group(phase.size(), static_cast<std::uint8_t>(std::size(kComparedPhases)));
+  for (std::size_t k = 0; k < phase.size(); ++k) {
+    for (std::size_t g = 0; g < std::size(kComparedPhases); ++g) {
+      if (phase[k] == kComparedPhases[g]) group[k] = static_cast<std::uint8_t>(g);
+    }
+  }
+  return group;
+}
+
+// Overall (with the lags) and, when the feet are known, per phase: `phase_group` from
+// ComparedPhaseOf.
+void Compare(ZmpAnalysis& a, std::span<const std::uint8_t> phase_group, const std::string& name_a,
+             const ZmpSeries& series_a, const std::string& name_b, const ZmpSeries& series_b) {
+  const std::vector<PlanarErrorStats> stats =
+      ComparePlanarByGroup(Row(series_a.p, 0), Row(series_a.p, 1), Row(series_b.p, 0), Row(series_b.p, 1), a.t,
+                           phase_group, a.feet.empty() ? 0 : std::size(kComparedPhases));
+  auto add = [&](const std::string& scope, const PlanarErrorStats& scope_stats) {
     Comparison c;
     c.a = name_a;
     c.b = name_b;
     c.scope = scope;
-    c.x = CompareSeries(Row(series_a.p, 0), Row(series_b.p, 0), a.t, mask);
-    c.y = CompareSeries(Row(series_a.p, 1), Row(series_b.p, 1), a.t, mask);
-    c.planar = CompareSeries2(Row(series_a.p, 0), Row(series_a.p, 1), Row(series_b.p, 0), Row(series_b.p, 1), a.t, mask);
+    c.x = scope_stats.x;
+    c.y = scope_stats.y;
+    c.planar = scope_stats.planar;
     if (scope == "all") {
       c.lag_x = EstimateLagCoarseToFine(Row(series_a.p, 0), Row(series_b.p, 0), a.dt, a.options.max_lag_s);
       c.lag_y = EstimateLagCoarseToFine(Row(series_a.p, 1), Row(series_b.p, 1), a.dt, a.options.max_lag_s);
     }
     a.comparisons.push_back(std::move(c));
   };
-  add("all", {});
-  if (a.feet.empty()) return;
-  for (Phase phase : {Phase::kSingleLeft, Phase::kSingleRight, Phase::kDouble}) {
-    for (std::size_t k = 0; k < n; ++k) use[k] = a.phase[k] == phase ? 1 : 0;
-    add(std::string(ToString(phase)), use);
-  }
+  add("all", stats[0]);
+  for (std::size_t g = 1; g < stats.size(); ++g) add(std::string(ToString(kComparedPhases[g - 1])), stats[g]);
 }
 
 void CheckSensors(ZmpAnalysis& a) {
@@ -118,17 +135,20 @@ void CheckSensors(ZmpAnalysis& a) {
 }  // namespace
 
 void CompareAll(ZmpAnalysis& a, const Trial& trial) {
+  const std::vector<std::uint8_t> phase_group = ComparedPhaseOf(a.phase);
+  const auto compare = [&](const std::string& name_a, const ZmpSeries& series_a, const std::string& name_b,
+                           const ZmpSeries& series_b) { Compare(a, phase_group, name_a, series_a, name_b, series_b); };
   const char* const references[] = {"zmp_eq4", "zmp_eq4_raw", "zmp_full", "zmp_full_raw", "zmp_eq5", "zmp_eq6"};
   std::vector<std::string> actuals;
   if (!a.feet.empty()) actuals = {"zmp_actual", "zmp_actual_eq8"};
   for (const std::string& actual : actuals) {
-    for (const char* reference : references) Compare(a, reference, *a.FindZmp(reference), actual, *a.FindZmp(actual));
+    for (const char* reference : references) compare(reference, *a.FindZmp(reference), actual, *a.FindZmp(actual));
   }
   for (const char* target : {"planned_zmp", "true_cop"}) {
     const ZmpSeries* b = a.FindZmp(target);
     if (b == nullptr) continue;
-    for (const char* reference : references) Compare(a, reference, *a.FindZmp(reference), target, *b);
-    for (const std::string& actual : actuals) Compare(a, actual, *a.FindZmp(actual), target, *b);
+    for (const char* reference : references) compare(reference, *a.FindZmp(reference), target, *b);
+    for (const std::string& actual : actuals) compare(actual, *a.FindZmp(actual), target, *b);
   }
   // Each foot's CoP against the simulator's true CoP of its sole, where the trial has one.
   for (const FootAnalysis& foot : a.feet) {
@@ -142,7 +162,7 @@ void CompareAll(ZmpAnalysis& a, const Trial& trial) {
     }
     for (const char* form : {"cop_exact:", "cop_eq8:"}) {
       const std::string name = form + foot.geometry.sensor;
-      Compare(a, name, *a.FindZmp(name), "true_cop:" + foot.geometry.sole, true_foot);
+      compare(name, *a.FindZmp(name), "true_cop:" + foot.geometry.sole, true_foot);
     }
   }
   CheckSensors(a);

@@ -51,6 +51,43 @@ void Differentiator::Derivative(std::span<const double> x, int derivative, std::
   DifferentiateSmoothed(input, derivative, out);
 }
 
+void Differentiator::SmoothRows(std::span<const std::span<const double>> x,
+                                std::span<const std::span<double>> out) const {
+  ZMPKIT_DEMAND_MSG(out.size() == x.size(), "one output per input");
+  if (lowpass_.empty()) {
+    for (std::size_t r = 0; r < x.size(); ++r) Smooth(x[r], out[r]);
+  } else {
+    FiltFiltRows(lowpass_, x, out);
+  }
+}
+
+void Differentiator::DerivativeRows(std::span<const std::span<const double>> x, int derivative,
+                                    std::span<const std::span<double>> out) const {
+  ZMPKIT_DEMAND_MSG(out.size() == x.size(), "one output per input");
+  // A few rows at a time through the smoothing space: enough to fill FiltFiltRows' lanes, without
+  // holding a smoothed copy of every row. A chunk's inputs are all read (smoothed, or copied when
+  // smoothing is off) before its outputs are written, which is what lets out[r] be x[r].
+  constexpr std::size_t kRowsAtOnce = 4;
+  std::vector<std::span<const double>> smoothed_in;
+  std::vector<std::span<double>> smoothed_out;
+  for (std::size_t first = 0; first < x.size(); first += kRowsAtOnce) {
+    const std::size_t count = std::min(kRowsAtOnce, x.size() - first);
+    std::size_t length = 0;
+    for (std::size_t r = first; r < first + count; ++r) length += x[r].size();
+    scratch_.resize(length);
+    smoothed_in.clear();
+    smoothed_out.clear();
+    std::size_t offset = 0;
+    for (std::size_t r = first; r < first + count; ++r) {
+      smoothed_out.emplace_back(scratch_.data() + offset, x[r].size());
+      smoothed_in.emplace_back(smoothed_out.back());
+      offset += x[r].size();
+    }
+    SmoothRows(x.subspan(first, count), smoothed_out);
+    for (std::size_t r = 0; r < count; ++r) DifferentiateSmoothed(smoothed_in[r], derivative, out[first + r]);
+  }
+}
+
 void Differentiator::DifferentiateSmoothed(std::span<const double> smoothed, int derivative,
                                            std::span<double> out) const {
   ZMPKIT_DEMAND_MSG(out.size() == smoothed.size(), "output length differs from input");

@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 
+#include "analysis/vector_clones.h"
 #include "zmpkit/core/assert.h"
 
 namespace zmpkit {
@@ -20,14 +21,14 @@ bool Overlap(std::span<const double> a, std::span<const double> b) {
   return before(a.data(), b.data() + b.size()) && before(b.data(), a.data() + a.size());
 }
 
-void FirstDerivative(std::span<const double> x, double dt, std::span<double> out) {
+ZMPKIT_VECTOR_CLONES void FirstDerivative(std::span<const double> x, double dt, std::span<double> out) {
   const std::size_t n = x.size();
   for (std::size_t i = 1; i + 1 < n; ++i) out[i] = (x[i + 1] - x[i - 1]) / (2.0 * dt);
   out[0] = (-3.0 * x[0] + 4.0 * x[1] - x[2]) / (2.0 * dt);
   out[n - 1] = (3.0 * x[n - 1] - 4.0 * x[n - 2] + x[n - 3]) / (2.0 * dt);
 }
 
-void SecondDerivative(std::span<const double> x, double dt, std::span<double> out) {
+ZMPKIT_VECTOR_CLONES void SecondDerivative(std::span<const double> x, double dt, std::span<double> out) {
   const std::size_t n = x.size();
   const double dt2 = dt * dt;
   for (std::size_t i = 1; i + 1 < n; ++i) out[i] = (x[i + 1] - 2.0 * x[i] + x[i - 1]) / dt2;
@@ -43,7 +44,25 @@ void SecondDerivative(std::span<const double> x, double dt, std::span<double> ou
 
 }  // namespace
 
+ZMPKIT_VECTOR_CLONES bool AllFinite(std::span<const double> x) {
+  // v - v is 0 for a finite v and NaN for NaN or ±Inf, and a NaN stays in a sum. Eight sums side
+  // by side, which the compiler vectorises (a test per sample does not): every filter call starts
+  // with this check.
+  constexpr std::size_t kWays = 8;
+  double sums[kWays] = {};
+  std::size_t i = 0;
+  for (; i + kWays <= x.size(); i += kWays) {
+    for (std::size_t w = 0; w < kWays; ++w) sums[w] += x[i + w] - x[i + w];
+  }
+  double total = 0.0;
+  for (; i < x.size(); ++i) total += x[i] - x[i];
+  for (const double sum : sums) total += sum;
+  return total == 0.0;
+}
+
 std::vector<SampleInterval> FiniteRuns(std::span<const double> x) {
+  // A series without masked samples, the usual case, is one run.
+  if (AllFinite(x)) return x.empty() ? std::vector<SampleInterval>{} : std::vector<SampleInterval>{{0, x.size()}};
   std::vector<std::uint8_t> finite(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) finite[i] = std::isfinite(x[i]) ? 1 : 0;
   return RunsOf(finite);
@@ -53,11 +72,16 @@ void ApplyPerFiniteRun(std::span<const double> x, std::span<double> out, std::si
                        const std::function<void(std::span<const double>, std::span<double>)>& filter) {
   ZMPKIT_DEMAND(out.size() == x.size());
   ZMPKIT_DEMAND_MSG(!Overlap(x, out), "filters read neighbours of the sample they write");
-  std::fill(out.begin(), out.end(), kNaN);
+  // NaN everywhere but the runs filtered, which the filter writes in full.
+  std::size_t settled = 0;  // outputs before this one are written
   for (const SampleInterval& run : FiniteRuns(x)) {
     if (run.size() < min_run) continue;
+    std::fill(out.begin() + static_cast<std::ptrdiff_t>(settled), out.begin() + static_cast<std::ptrdiff_t>(run.begin),
+              kNaN);
     filter(x.subspan(run.begin, run.size()), out.subspan(run.begin, run.size()));
+    settled = run.end;
   }
+  std::fill(out.begin() + static_cast<std::ptrdiff_t>(settled), out.end(), kNaN);
 }
 
 void FiniteDifference(std::span<const double> x, double dt, int derivative, std::span<double> out) {

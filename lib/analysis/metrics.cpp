@@ -5,6 +5,9 @@
 #include <cstddef>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "analysis/vector_clones.h"
 #include "zmpkit/core/assert.h"
 
 namespace zmpkit {
@@ -80,30 +83,58 @@ struct LagCorrelation {
   std::size_t pairs{0};
 };
 
-LagCorrelation CorrelateAtLag(const CenteredSignal& a, const CenteredSignal& b, std::ptrdiff_t lag) {
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(a.value.size());
-  const std::ptrdiff_t begin = std::max<std::ptrdiff_t>(0, lag);
-  const std::ptrdiff_t end = std::min(n, n + lag);
-  double sum_ab = 0.0;
-  double sum_aa = 0.0;
-  double sum_bb = 0.0;
-  double pairs = 0.0;
-  for (std::ptrdiff_t i = begin; i < end; ++i) {
-    const std::size_t ia = static_cast<std::size_t>(i);
-    const std::size_t ib = static_cast<std::size_t>(i - lag);
-    const double va = a.value[ia];
-    const double vb = b.value[ib];
-    sum_ab += va * vb;  // 0 unless both are defined
-    sum_aa += va * va * b.defined[ib];
-    sum_bb += vb * vb * a.defined[ia];
-    pairs += a.defined[ia] * b.defined[ib];
+/// The correlation of every lag -max_lag..max_lag (entry max_lag + lag). Four lags per pass over
+/// a: each lag's sums are a chain of dependent adds, and side by side, in registers, they overlap
+/// (and vectorise) instead of waiting on each other. b is laid out reversed with max_lag undefined
+/// samples on either side, so that every lag runs over all of a (an undefined partner adds exact
+/// zeros) and the lags of one sample of a read consecutive entries. Each lag's sums still add
+/// their terms in the order of a's samples.
+ZMPKIT_VECTOR_CLONES std::vector<LagCorrelation> CorrelateAtLags(const CenteredSignal& a, const CenteredSignal& b,
+                                                                 std::size_t max_lag) {
+  const std::size_t n = a.value.size();
+  const std::size_t lags = 2 * max_lag + 1;
+  // Sample m of b at n - 1 - m + max_lag: lag index j (lag j - max_lag) pairs a[i] with entry
+  // n - 1 - i + j.
+  constexpr std::size_t kGroup = 4;
+  const std::size_t padded = n + 2 * max_lag + kGroup - 1;  // the last group may read past the last lag
+  std::vector<double> b_value(padded, 0.0), b_square(padded, 0.0), b_defined(padded, 0.0);
+  for (std::size_t m = 0; m < n; ++m) {
+    const std::size_t r = n - 1 - m + max_lag;
+    b_value[r] = b.value[m];
+    b_square[r] = b.value[m] * b.value[m];
+    b_defined[r] = b.defined[m];
   }
-  LagCorrelation result;
-  result.pairs = static_cast<std::size_t>(pairs);
-  if (result.pairs >= kMinLagPairs && sum_aa > 0 && sum_bb > 0) {
-    result.correlation = std::clamp(sum_ab / std::sqrt(sum_aa * sum_bb), -1.0, 1.0);
+  std::vector<double> sum_ab(lags, 0.0), sum_aa(lags, 0.0), sum_bb(lags, 0.0), pairs(lags, 0.0);
+  for (std::size_t first = 0; first < lags; first += kGroup) {
+    using Group = Eigen::Array<double, kGroup, 1>;
+    Group ab = Group::Zero(), aa = Group::Zero(), bb = Group::Zero(), both = Group::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double va = a.value[i];
+      const double va_square = va * va;
+      const double a_defined = a.defined[i];
+      const std::size_t at = n - 1 - i + first;
+      const Eigen::Map<const Group> vb(b_value.data() + at), vb_square(b_square.data() + at);
+      const Eigen::Map<const Group> b_known(b_defined.data() + at);
+      ab += va * vb;  // 0 unless both are defined
+      aa += va_square * b_known;
+      bb += vb_square * a_defined;
+      both += a_defined * b_known;
+    }
+    for (std::size_t g = 0; g < kGroup && first + g < lags; ++g) {
+      sum_ab[first + g] = ab[g];
+      sum_aa[first + g] = aa[g];
+      sum_bb[first + g] = bb[g];
+      pairs[first + g] = both[g];
+    }
   }
-  return result;
+  std::vector<LagCorrelation> by_lag(lags);
+  for (std::size_t j = 0; j < lags; ++j) {
+    by_lag[j].pairs = static_cast<std::size_t>(pairs[j]);
+    if (by_lag[j].pairs >= kMinLagPairs && sum_aa[j] > 0 && sum_bb[j] > 0) {
+      by_lag[j].correlation = std::clamp(sum_ab[j] / std::sqrt(sum_aa[j] * sum_bb[j]), -1.0, 1.0);
+    }
+  }
+  return by_lag;
 }
 
 }  // namespace
@@ -136,21 +167,62 @@ ErrorStats CompareSeries2(std::span<const double> ax, std::span<const double> ay
   return accumulator.Finish();
 }
 
+std::vector<PlanarErrorStats> ComparePlanarByGroup(std::span<const double> ax, std::span<const double> ay,
+                                                   std::span<const double> bx, std::span<const double> by,
+                                                   std::span<const double> t, std::span<const std::uint8_t> group,
+                                                   std::size_t groups) {
+  const std::size_t n = t.size();
+  ZMPKIT_DEMAND(ax.size() == n && ay.size() == n && bx.size() == n && by.size() == n && group.size() == n);
+  struct Accumulators {
+    ErrorAccumulator x, y, planar;
+  };
+  std::vector<Accumulators> accumulators(groups + 1);
+  Accumulators& all = accumulators[0];
+  for (std::size_t i = 0; i < n; ++i) {
+    Accumulators* const own = group[i] < groups ? &accumulators[group[i] + 1u] : nullptr;
+    const bool x_known = std::isfinite(ax[i]) && std::isfinite(bx[i]);
+    const bool y_known = std::isfinite(ay[i]) && std::isfinite(by[i]);
+    const double dx = ax[i] - bx[i];
+    const double dy = ay[i] - by[i];
+    if (x_known) {
+      all.x.Add(dx, t[i]);
+      if (own != nullptr) own->x.Add(dx, t[i]);
+    }
+    if (y_known) {
+      all.y.Add(dy, t[i]);
+      if (own != nullptr) own->y.Add(dy, t[i]);
+    }
+    if (x_known && y_known) {
+      const double distance = std::sqrt(dx * dx + dy * dy);
+      all.planar.Add(distance, t[i]);
+      if (own != nullptr) own->planar.Add(distance, t[i]);
+    }
+  }
+  std::vector<PlanarErrorStats> stats;
+  stats.reserve(accumulators.size());
+  for (const Accumulators& a : accumulators) stats.push_back({a.x.Finish(), a.y.Finish(), a.planar.Finish()});
+  return stats;
+}
+
 LagEstimate EstimateLag(std::span<const double> a, std::span<const double> b, double dt, double max_lag_s) {
   ZMPKIT_DEMAND(a.size() == b.size());
   LagEstimate estimate;
   if (!(dt > 0) || !std::isfinite(dt) || !(max_lag_s > 0) || !std::isfinite(max_lag_s)) return estimate;
 
   // Means over the samples where both are defined. Welford's running mean stays exactly c for a
-  // constant c, so a constant signal centres to exact zeros and is caught as zero variance.
+  // constant c, so a constant signal centres to exact zeros and is caught as zero variance. Its
+  // step is multiplied by 1/count rather than divided by count: the reciprocal does not wait for
+  // the mean, so the division leaves the chain of dependent operations (constants stay exact:
+  // the first step is c·1, every later one 0).
   double mean_a = 0.0;
   double mean_b = 0.0;
   std::size_t both = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (!std::isfinite(a[i]) || !std::isfinite(b[i])) continue;
     ++both;
-    mean_a += (a[i] - mean_a) / static_cast<double>(both);
-    mean_b += (b[i] - mean_b) / static_cast<double>(both);
+    const double weight = 1.0 / static_cast<double>(both);
+    mean_a += (a[i] - mean_a) * weight;
+    mean_b += (b[i] - mean_b) * weight;
   }
   estimate.samples = both;
   // The small addend keeps 0.05 s / 0.001 s at 50 lags when the quotient rounds to 49.999...
@@ -161,11 +233,10 @@ LagEstimate EstimateLag(std::span<const double> a, std::span<const double> b, do
 
   const CenteredSignal centered_a = Center(a, mean_a);
   const CenteredSignal centered_b = Center(b, mean_b);
-  std::vector<LagCorrelation> by_lag(static_cast<std::size_t>(2 * max_lag + 1));
+  const std::vector<LagCorrelation> by_lag = CorrelateAtLags(centered_a, centered_b, static_cast<std::size_t>(max_lag));
   std::size_t best = by_lag.size();
   std::size_t largest_overlap = 0;
   for (std::size_t j = 0; j < by_lag.size(); ++j) {
-    by_lag[j] = CorrelateAtLag(centered_a, centered_b, static_cast<std::ptrdiff_t>(j) - max_lag);
     largest_overlap = std::max(largest_overlap, by_lag[j].pairs);
     if (std::isnan(by_lag[j].correlation)) continue;
     if (best == by_lag.size() || by_lag[j].correlation > by_lag[best].correlation) best = j;

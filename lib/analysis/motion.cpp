@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "zmpkit/core/assert.h"
 #include "zmpkit/core/frames.h"
 #include "zmpkit/model/kinematics.h"
 
@@ -62,14 +63,22 @@ void UnwrapAngles(std::span<double> angle) {
   }
 }
 
-// Angular velocity in world of R = Rz(yaw) Ry(pitch) Rx(roll) from the angles' rates.
-Eigen::Vector3d RpyRateToAngularVelocity(const Eigen::Vector3d& rpy, const Eigen::Vector3d& rpy_dot) {
-  const double cy = std::cos(rpy.z()), sy = std::sin(rpy.z());
-  const double cp = std::cos(rpy.y()), sp = std::sin(rpy.y());
+// Angular velocity in world of R = Rz(yaw) Ry(pitch) Rx(roll) from the angles' rates, for the
+// angles of one sample (their sines and cosines made once for the smoothed and the raw rates).
+class RpyRateToAngularVelocity {
+ public:
+  explicit RpyRateToAngularVelocity(const Eigen::Vector3d& rpy)
+      : cy_(std::cos(rpy.z())), sy_(std::sin(rpy.z())), cp_(std::cos(rpy.y())), sp_(std::sin(rpy.y())) {}
+
   // ω = ẏaw e_z + Rz ṗitch e_y + Rz Ry ṙoll e_x
-  return Eigen::Vector3d(-sy * rpy_dot.y() + cy * cp * rpy_dot.x(), cy * rpy_dot.y() + sy * cp * rpy_dot.x(),
-                         rpy_dot.z() - sp * rpy_dot.x());
-}
+  Eigen::Vector3d operator()(const Eigen::Vector3d& rpy_dot) const {
+    return Eigen::Vector3d(-sy_ * rpy_dot.y() + cy_ * cp_ * rpy_dot.x(), cy_ * rpy_dot.y() + sy_ * cp_ * rpy_dot.x(),
+                           rpy_dot.z() - sp_ * rpy_dot.x());
+  }
+
+ private:
+  double cy_, sy_, cp_, sp_;
+};
 
 struct BaseSeries {
   bool fixed{false};
@@ -115,12 +124,191 @@ std::optional<BaseSeries> ReadBase(const Trial& trial, const RobotModel& model, 
   return base;
 }
 
-void StoreRotation(SeriesRows& rows, Eigen::Index k, const Eigen::Matrix3d& R) {
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) rows(3 * r + c, k) = R(r, c);
+// Two angular velocities or momenta side by side, as row vectors: row 0 from the smoothed
+// velocities, row 1 from the raw ones. A column holds one component of both, one SIMD register,
+// so every operation serves the two at once.
+using TwoRows = Eigen::Matrix<double, 2, 3>;
+
+// The links' spin Σ R I Rᵀ ω (each massive link's angular momentum about its own CoM). It needs
+// only angular velocities: ω_i = ω_parent + axis_W q̇ for a revolute joint, with
+// axis_W = R_WP (R_PJ axis_J) (turning about an axis leaves it in place). A pass of its own,
+// without the CoM velocities CalcLinkVelocities also makes. As rows, ωᵀ R Iᵀ Rᵀ = (R I Rᵀ ω)ᵀ:
+// the same products summed in the same order.
+class LinkSpins {
+ public:
+  LinkSpins(const RobotModel& model, std::span<const int> massive_links) : w_WL_(model.links.size()) {
+    free_root_ = !model.links.empty() && model.links[0].joint.type == JointType::kFree;
+    for (std::size_t i = 1; i < model.links.size(); ++i) {
+      const zmpkit::Joint& joint = model.links[i].joint;
+      JointStep step{model.links[i].parent, -1, -1, 1.0, joint.X_PJ.R * joint.axis_J};
+      if (joint.type == JointType::kRevolute && joint.q_index >= 0) step.q_index = joint.q_index;
+      // An axis along one of the parent frame's (the rule in humanoid models) picks R's column:
+      // R e_k is exactly that column, the other products being zeros.
+      for (int k = 0; k < 3; ++k) {
+        if (std::abs(step.axis_P[k]) == 1.0 && step.axis_P.squaredNorm() == 1.0) {
+          step.axis_column = k;
+          step.axis_sign = step.axis_P[k];
+        }
+      }
+      joints_.push_back(step);
+    }
+    for (int link : massive_links) {
+      const Eigen::Matrix3d& I = model.links[static_cast<std::size_t>(link)].I_Lcom_L;
+      // Principal axes along the link frame's (as most models give them): multiplying by I is
+      // then scaling each component, the zeros' products adding nothing.
+      const bool principal = I(0, 1) == 0.0 && I(0, 2) == 0.0 && I(1, 0) == 0.0 && I(1, 2) == 0.0 && I(2, 0) == 0.0 &&
+                             I(2, 1) == 0.0;
+      bodies_.push_back({link, principal, I.diagonal().transpose(), I.transpose()});
+    }
+  }
+
+  // The spin for the poses in `data` (after CalcForwardKinematics), the base's angular velocities
+  // w_WB and each joint's two rates, rates(q_index) (a Vector2d).
+  template <typename Rates>
+  TwoRows operator()(const KinematicsData& data, const TwoRows& w_WB, Rates rates) {
+    if (w_WL_.empty()) return TwoRows::Zero();
+    w_WL_[0] = free_root_ ? w_WB : TwoRows::Zero();
+    for (std::size_t i = 1; i < w_WL_.size(); ++i) {
+      const JointStep& step = joints_[i - 1];
+      const TwoRows& w_WP = w_WL_[static_cast<std::size_t>(step.parent)];
+      if (step.q_index < 0) {
+        w_WL_[i] = w_WP;
+        continue;
+      }
+      const Eigen::Matrix3d& R_WP = data.X_WL[static_cast<std::size_t>(step.parent)].R;
+      const Eigen::RowVector3d axis_W =
+          step.axis_column >= 0 ? Eigen::RowVector3d(step.axis_sign * R_WP.col(step.axis_column).transpose())
+                                : Eigen::RowVector3d((R_WP * step.axis_P).transpose());
+      w_WL_[i].noalias() = w_WP + rates(step.q_index) * axis_W;
+    }
+    TwoRows total = TwoRows::Zero();
+    for (const Body& body : bodies_) {
+      const Eigen::Matrix3d& R = data.X_WL[static_cast<std::size_t>(body.link)].R;
+      const TwoRows w_L = w_WL_[static_cast<std::size_t>(body.link)] * R;
+      TwoRows momentum_L;
+      if (body.principal) {
+        momentum_L = w_L.array().rowwise() * body.principal_moments.array();
+      } else {
+        momentum_L.noalias() = w_L * body.inertia_transposed;
+      }
+      total.noalias() += momentum_L * R.transpose();
+    }
+    return total;
+  }
+
+ private:
+  struct JointStep {
+    int parent;
+    int q_index;      // -1: the joint does not turn (fixed, prismatic, or not a coordinate)
+    int axis_column;  // k when axis_P = ±e_k, else -1
+    double axis_sign;
+    Eigen::Vector3d axis_P;
+  };
+  struct Body {
+    int link;
+    bool principal;
+    Eigen::RowVector3d principal_moments;
+    Eigen::Matrix3d inertia_transposed;
+  };
+  bool free_root_{false};
+  std::vector<JointStep> joints_;  // links 1, 2, ...
+  std::vector<Body> bodies_;
+  std::vector<TwoRows> w_WL_;
+};
+
+// rows(j, k) = columns(component[j], k): sample-major values one series per row. A block of
+// samples at a time, so that both sides are read and written in stretches.
+void CopyTransposed(const Eigen::MatrixXd& columns, std::span<const int> component, SeriesRows& rows) {
+  constexpr Eigen::Index kBlock = 64;
+  for (Eigen::Index first = 0; first < rows.cols(); first += kBlock) {
+    const Eigen::Index end = std::min(first + kBlock, rows.cols());
+    for (Eigen::Index j = 0; j < rows.rows(); ++j) {
+      const Eigen::Index c = component[static_cast<std::size_t>(j)];
+      for (Eigen::Index k = first; k < end; ++k) rows(j, k) = columns(c, k);
+    }
+  }
 }
 
+// How many samples the kinematics loop gathers before writing them out (see ColumnBlock).
+constexpr Eigen::Index kBlockSamples = 64;
+
+// The kinematics loop makes one column of each output per sample, but the outputs are row-major
+// (each row one series, contiguous for the filters), so a column written in place touches one
+// cache line and one page per row. The columns gather here, in a block as wide as a stretch of
+// samples and small enough to stay in cache, and each row's stretch goes out as one copy.
+class ColumnBlock {
+ public:
+  explicit ColumnBlock(SeriesRows& out)
+      : out_(&out), block_(SeriesRows::Constant(out.rows(), kBlockSamples, kNaN)) {}
+
+  SeriesRows::ColXpr col(Eigen::Index j) { return block_.col(j); }
+  // The sample's values are unknown: NaN.
+  void SetUnknown(Eigen::Index j) { block_.col(j).setConstant(kNaN); }
+  void StoreRotation(Eigen::Index j, const Eigen::Matrix3d& R) {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) block_(3 * r + c, j) = R(r, c);
+  }
+  // Writes the block's first `count` columns as samples first .. first + count - 1.
+  void Flush(Eigen::Index first, Eigen::Index count) { out_->middleCols(first, count) = block_.leftCols(count); }
+
+ private:
+  SeriesRows* out_;
+  SeriesRows block_;
+};
+
+// The kinematics loop's outputs, a block of samples at a time (see ColumnBlock).
+struct MotionBlocks {
+  struct Foot {
+    explicit Foot(FootMotion& fm) : p_WS(fm.p_WS), R_WS(fm.R_WS), p_WF(fm.p_WF), R_WF(fm.R_WF) {}
+    ColumnBlock p_WS, R_WS, p_WF, R_WF;  // p_WF and R_WF stay NaN for a foot without a sole
+  };
+
+  explicit MotionBlocks(TrialMotion& motion)
+      : link_coms(motion.p_WLcom), com(motion.p_WCom), spin(motion.spin_W), spin_raw(motion.spin_raw_W) {
+    feet.reserve(motion.foot_motion.size());
+    for (FootMotion& fm : motion.foot_motion) feet.emplace_back(fm);
+  }
+
+  template <typename Action>
+  void ForEach(Action action) {
+    for (ColumnBlock* block : {&link_coms, &com, &spin, &spin_raw}) action(*block);
+    for (Foot& foot : feet) {
+      for (ColumnBlock* block : {&foot.p_WS, &foot.R_WS, &foot.p_WF, &foot.R_WF}) action(*block);
+    }
+  }
+  void SetUnknown(Eigen::Index j) {
+    ForEach([j](ColumnBlock& block) { block.SetUnknown(j); });
+  }
+  void Flush(Eigen::Index first, Eigen::Index count) {
+    ForEach([first, count](ColumnBlock& block) { block.Flush(first, count); });
+  }
+
+  ColumnBlock link_coms, com, spin, spin_raw;
+  std::vector<Foot> feet;
+};
+
 }  // namespace
+
+std::vector<std::span<const double>> RowsToRead(const SeriesRows& rows, Eigen::Index first, Eigen::Index count) {
+  ZMPKIT_DEMAND(first >= 0 && count >= 0 && first + count <= rows.rows());
+  std::vector<std::span<const double>> spans;
+  spans.reserve(static_cast<std::size_t>(count));
+  for (Eigen::Index r = first; r < first + count; ++r) {
+    spans.emplace_back(rows.row(r).data(), static_cast<std::size_t>(rows.cols()));
+  }
+  return spans;
+}
+
+std::vector<std::span<const double>> RowsToRead(const SeriesRows& rows) { return RowsToRead(rows, 0, rows.rows()); }
+
+std::vector<std::span<double>> RowsToWrite(SeriesRows& rows) {
+  std::vector<std::span<double>> spans;
+  spans.reserve(static_cast<std::size_t>(rows.rows()));
+  for (Eigen::Index r = 0; r < rows.rows(); ++r) {
+    spans.emplace_back(rows.row(r).data(), static_cast<std::size_t>(rows.cols()));
+  }
+  return spans;
+}
 
 std::vector<FootGeometry> FindFeet(const Trial& trial, const RobotModel& model) {
   std::vector<FootGeometry> feet;
@@ -203,26 +391,6 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   motion.base_source = base->source;
   motion.feet = FindFeet(trial, model);
 
-  // Joint positions in model order, and their rates (smoothed and raw).
-  const auto nq = static_cast<Eigen::Index>(model.nq());
-  SeriesRows q(nq, N), qdot(nq, N), qdot_raw(nq, N);
-  for (Eigen::Index j = 0; j < nq; ++j) {
-    const auto c = static_cast<std::size_t>((*q_component)[static_cast<std::size_t>(j)]);
-    for (std::size_t k = 0; k < n; ++k) q(j, static_cast<Eigen::Index>(k)) = q_channel->series.value(c, k);
-    differentiator.Derivative({q.row(j).data(), n}, 1, {qdot.row(j).data(), n});
-    differentiator.RawDerivative({q.row(j).data(), n}, 1, {qdot_raw.row(j).data(), n});
-  }
-  // The base's angular velocity from its angles' rates (the spin needs no linear velocity).
-  SeriesRows rpy_dot, rpy_dot_raw;
-  if (!base->fixed) {
-    rpy_dot.resize(3, N);
-    rpy_dot_raw.resize(3, N);
-    for (int i = 0; i < 3; ++i) {
-      differentiator.Derivative({base->rpy.row(i).data(), n}, 1, {rpy_dot.row(i).data(), n});
-      differentiator.RawDerivative({base->rpy.row(i).data(), n}, 1, {rpy_dot_raw.row(i).data(), n});
-    }
-  }
-
   for (std::size_t i = 0; i < model.links.size(); ++i) {
     if (model.links[i].mass > 0.0) {
       motion.links.push_back(static_cast<int>(i));
@@ -231,90 +399,111 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   }
   motion.total_mass = model.TotalMass();
   const auto nb = static_cast<Eigen::Index>(motion.links.size());
-  motion.p_WLcom.setConstant(3 * nb, N, kNaN);
-  motion.p_WCom.setConstant(3, N, kNaN);
-  motion.spin_W.setConstant(3, N, kNaN);
-  motion.spin_raw_W.setConstant(3, N, kNaN);
+  // The outputs first, the largest of them before any temporary: a process analysing trial after
+  // trial then finds room for them in the heap the last analysis freed rather than in fresh pages,
+  // which cost a page fault each on first touch. Every column is written below, unknown samples
+  // as NaN.
+  motion.p_WLcom.resize(3 * nb, N);
+  motion.p_WCom.resize(3, N);
+  motion.spin_W.resize(3, N);
+  motion.spin_raw_W.resize(3, N);
   motion.valid.assign(n, 0);
   motion.foot_motion.resize(motion.feet.size());
   for (FootMotion& fm : motion.foot_motion) {
-    fm.p_WS.setConstant(3, N, kNaN); fm.R_WS.setConstant(9, N, kNaN);
-    fm.p_WF.setConstant(3, N, kNaN); fm.R_WF.setConstant(9, N, kNaN);
+    fm.p_WS.resize(3, N); fm.R_WS.resize(9, N);
+    fm.p_WF.resize(3, N); fm.R_WF.resize(9, N);
   }
 
+  // Joint positions in model order, and their rates (smoothed and raw).
+  const auto nq = static_cast<Eigen::Index>(model.nq());
+  // The logged positions are one sample per column; the filters want one joint per row. The
+  // positions go into qdot's rows, where the smoothed rates then replace them (one matrix the
+  // size of a trial's joints the less).
+  SeriesRows qdot(nq, N), qdot_raw(nq, N);
+  if (nq > 0) CopyTransposed(q_channel->series.values(), *q_component, qdot);
+  for (Eigen::Index j = 0; j < nq; ++j) {
+    differentiator.RawDerivative({qdot.row(j).data(), n}, 1, {qdot_raw.row(j).data(), n});
+  }
+  differentiator.DerivativeRows(RowsToRead(qdot), 1, RowsToWrite(qdot));
+  // The base's angular velocity from its angles' rates (the spin needs no linear velocity).
+  SeriesRows rpy_dot, rpy_dot_raw;
+  if (!base->fixed) {
+    rpy_dot.resize(3, N);
+    rpy_dot_raw.resize(3, N);
+    differentiator.DerivativeRows(RowsToRead(base->rpy), 1, RowsToWrite(rpy_dot));
+    for (int i = 0; i < 3; ++i) {
+      differentiator.RawDerivative({base->rpy.row(i).data(), n}, 1, {rpy_dot_raw.row(i).data(), n});
+    }
+  }
+
+  MotionBlocks blocks(motion);
+
   KinematicsData data = MakeKinematicsData(model);
+  // One sample per column (no channel when the model has no joints).
+  const Eigen::MatrixXd* const q_logged = nq > 0 ? &q_channel->series.values() : nullptr;
   std::vector<double> q_k(static_cast<std::size_t>(nq));
   RigidTransform X_WB = DefaultBasePose(model);
-  // The links' spin Σ R I Rᵀ ω needs only angular velocities: ω_i = ω_parent + axis_W q̇ for a
-  // revolute joint, with axis_W = R_WP (R_PJ axis_J) (turning about an axis leaves it in place).
-  // A pass of its own, without the CoM velocities CalcLinkVelocities also makes.
-  const std::size_t nl = model.links.size();
-  std::vector<Eigen::Vector3d> axis_P(nl, Eigen::Vector3d::Zero());
-  std::vector<int> rate_index(nl, -1);
-  for (std::size_t i = 0; i < nl; ++i) {
-    const Joint& joint = model.links[i].joint;
-    axis_P[i] = joint.X_PJ.R * joint.axis_J;
-    if (joint.type == JointType::kRevolute && joint.q_index >= 0) rate_index[i] = joint.q_index;
-  }
-  std::vector<Eigen::Vector3d> w_WL(nl);
-  auto spin = [&](const Eigen::Vector3d& w_WB, const SeriesRows& rates, Eigen::Index k) {
-    const bool free = model.links[0].joint.type == JointType::kFree;
-    w_WL[0] = free ? w_WB : Eigen::Vector3d::Zero();
-    for (std::size_t i = 1; i < nl; ++i) {
-      const auto parent = static_cast<std::size_t>(model.links[i].parent);
-      w_WL[i] = w_WL[parent];
-      if (rate_index[i] >= 0) w_WL[i] += (data.X_WL[parent].R * axis_P[i]) * rates(rate_index[i], k);
-    }
-    Eigen::Vector3d total = Eigen::Vector3d::Zero();
-    for (int link : motion.links) {
-      const auto l = static_cast<std::size_t>(link);
-      const Eigen::Matrix3d& R = data.X_WL[l].R;
-      total.noalias() += R * (model.links[l].I_Lcom_L * (R.transpose() * w_WL[l]));
-    }
-    return total;
-  };
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto K = static_cast<Eigen::Index>(k);
+  LinkSpins link_spins(model, motion.links);
+  // The rates of the block's samples, one sample per column (read row by row, see ColumnBlock).
+  Eigen::MatrixXd rates_block(2 * nq, kBlockSamples);
+  // One sample into column j of the blocks; false when the sample is unknown.
+  auto sample = [&](Eigen::Index K, Eigen::Index j) {
     bool known = true;
-    for (Eigen::Index j = 0; j < nq; ++j) {
-      q_k[static_cast<std::size_t>(j)] = q(j, K);
-      known = known && std::isfinite(q(j, K));
+    for (Eigen::Index i = 0; i < nq; ++i) {
+      const double value = (*q_logged)((*q_component)[static_cast<std::size_t>(i)], K);
+      q_k[static_cast<std::size_t>(i)] = value;
+      known = known && std::isfinite(value);
     }
     if (!base->fixed) {
       known = known && base->p.col(K).allFinite() && base->rpy.col(K).allFinite();
       if (known) X_WB = RigidTransform{RpyToRotation(base->rpy.col(K)), base->p.col(K)};
     }
-    if (!known) {
-      ++motion.invalid_samples;
-      continue;
-    }
-    motion.valid[k] = 1;
+    if (!known) return false;
     CalcForwardKinematics(model, X_WB, q_k, data);
     for (Eigen::Index b = 0; b < nb; ++b) {
-      motion.p_WLcom.block<3, 1>(3 * b, K) = data.p_WLcom[static_cast<std::size_t>(motion.links[static_cast<std::size_t>(b)])];
+      const auto link = static_cast<std::size_t>(motion.links[static_cast<std::size_t>(b)]);
+      blocks.link_coms.col(j).segment<3>(3 * b) = data.p_WLcom[link];
     }
-    motion.p_WCom.col(K) = data.p_WCom;
+    blocks.com.col(j) = data.p_WCom;
     for (std::size_t f = 0; f < motion.feet.size(); ++f) {
       const FootGeometry& foot = motion.feet[f];
-      FootMotion& fm = motion.foot_motion[f];
       const RigidTransform X_WS = CalcSensorPose(model, data, model.sensors[static_cast<std::size_t>(foot.sensor_index)]);
-      fm.p_WS.col(K) = X_WS.p;
-      StoreRotation(fm.R_WS, K, X_WS.R);
+      blocks.feet[f].p_WS.col(j) = X_WS.p;
+      blocks.feet[f].R_WS.StoreRotation(j, X_WS.R);
       if (foot.sole_index >= 0) {
         const RigidTransform X_WF = CalcSolePose(model, data, model.soles[static_cast<std::size_t>(foot.sole_index)]);
-        fm.p_WF.col(K) = X_WF.p;
-        StoreRotation(fm.R_WF, K, X_WF.R);
+        blocks.feet[f].p_WF.col(j) = X_WF.p;
+        blocks.feet[f].R_WF.StoreRotation(j, X_WF.R);
       }
     }
     // The links' spin needs velocities: smoothed and raw. A sample whose rates are unknown (the
     // ends of a masked run) keeps NaN.
-    Eigen::Vector3d w_WB = Eigen::Vector3d::Zero(), w_WB_raw = Eigen::Vector3d::Zero();
+    TwoRows w_WB = TwoRows::Zero();
     if (!base->fixed) {
-      w_WB = RpyRateToAngularVelocity(base->rpy.col(K), rpy_dot.col(K));
-      w_WB_raw = RpyRateToAngularVelocity(base->rpy.col(K), rpy_dot_raw.col(K));
+      const RpyRateToAngularVelocity angular_velocity(base->rpy.col(K));
+      w_WB.row(0) = angular_velocity(rpy_dot.col(K)).transpose();
+      w_WB.row(1) = angular_velocity(rpy_dot_raw.col(K)).transpose();
     }
-    motion.spin_W.col(K) = spin(w_WB, qdot, K);
-    motion.spin_raw_W.col(K) = spin(w_WB_raw, qdot_raw, K);
+    const TwoRows spin = link_spins(data, w_WB, [&](int q_index) {
+      return Eigen::Vector2d(rates_block(q_index, j), rates_block(nq + q_index, j));
+    });
+    blocks.spin.col(j) = spin.row(0).transpose();
+    blocks.spin_raw.col(j) = spin.row(1).transpose();
+    return true;
+  };
+  for (Eigen::Index first = 0; first < N; first += kBlockSamples) {
+    const Eigen::Index count = std::min(kBlockSamples, N - first);
+    rates_block.topLeftCorner(nq, count) = qdot.middleCols(first, count);
+    rates_block.bottomLeftCorner(nq, count) = qdot_raw.middleCols(first, count);
+    for (Eigen::Index j = 0; j < count; ++j) {
+      if (sample(first + j, j)) {
+        motion.valid[static_cast<std::size_t>(first + j)] = 1;
+        continue;
+      }
+      ++motion.invalid_samples;
+      blocks.SetUnknown(j);
+    }
+    blocks.Flush(first, count);
   }
   return motion;
 }

@@ -44,8 +44,12 @@ EdgeSurvey SurveyEdges(const Polygon2& polygon, const Eigen::Vector2d& p) {
     survey.any_right |= side < 0;
     // Closest point of the segment: the projection clamped to its ends, so the distance past a
     // corner is the distance to the corner. A repeated vertex (zero-length edge) is its point.
+    // The division only where the clamp keeps its quotient (a projection onto the edge's
+    // inside): dividing costs more than the rest of the edge together.
     const double length_sq = ex * ex + ey * ey;
-    const double s = length_sq > 0 ? std::clamp((ex * px + ey * py) / length_sq, 0.0, 1.0) : 0.0;
+    const double along = ex * px + ey * py;
+    double s = 0.0;
+    if (length_sq > 0 && along > 0) s = along >= length_sq ? 1.0 : along / length_sq;
     const double dx = px - s * ex;
     const double dy = py - s * ey;
     survey.distance_sq = std::min(survey.distance_sq, dx * dx + dy * dy);

@@ -56,12 +56,12 @@ struct PointTrack {
     for (int i = 0; i < 3; ++i) { p[i].resize(n); a[i].resize(n); a_raw[i].resize(n); }
   }
   void Fill(const SeriesRows& rows, Eigen::Index first_row, const Differentiator& d) {
-    const auto n = static_cast<std::size_t>(rows.cols());
+    const std::vector<std::span<const double>> raw = RowsToRead(rows, first_row, 3);
+    const std::span<double> smoothed[3] = {p[0], p[1], p[2]};
+    d.SmoothRows(raw, smoothed);
     for (int i = 0; i < 3; ++i) {
-      const std::span<const double> raw(rows.row(first_row + i).data(), n);
-      d.Smooth(raw, p[i]);
       d.DifferentiateSmoothed(p[i], 2, a[i]);
-      d.RawDerivative(raw, 2, a_raw[i]);
+      d.RawDerivative(raw[static_cast<std::size_t>(i)], 2, a_raw[i]);
     }
   }
 };

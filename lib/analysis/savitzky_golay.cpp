@@ -7,6 +7,7 @@
 #include <Eigen/QR>
 #include <fmt/format.h>
 
+#include "analysis/vector_clones.h"
 #include "zmpkit/core/assert.h"
 
 namespace zmpkit {
@@ -47,6 +48,29 @@ double PolynomialDerivative(const Eigen::VectorXd& coefficients, int derivative,
     value = value * u + coefficients[c] * Factorial(c) / Factorial(c - derivative);
   }
   return value;
+}
+
+// The interior outputs y[i] = w[0] x[i] + sum_j w[j] (x[i+j] ± x[i-j]) (- when Odd), j = 1..half,
+// for every i with a full window. Made a block of outputs at a time, tap by tap: one sum per
+// output would be a chain of dependent adds; across a block they run side by side (vectorised).
+template <bool Odd>
+ZMPKIT_VECTOR_CLONES void ConvolveCentred(std::span<const double> x, std::span<const double> pair_weights,
+                                          std::span<double> y) {
+  const std::size_t half = pair_weights.size() - 1;
+  constexpr std::size_t kBlock = 128;
+  double sums[kBlock];
+  for (std::size_t begin = half; begin + half < x.size(); begin += kBlock) {
+    const std::size_t count = std::min(kBlock, x.size() - half - begin);
+    const double* const centre = x.data() + begin;
+    for (std::size_t i = 0; i < count; ++i) sums[i] = pair_weights[0] * centre[i];
+    for (std::size_t j = 1; j <= half; ++j) {
+      const double w = pair_weights[j];
+      const double* const after = centre + j;
+      const double* const before = centre - j;
+      for (std::size_t i = 0; i < count; ++i) sums[i] += w * (Odd ? after[i] - before[i] : after[i] + before[i]);
+    }
+    std::copy_n(sums, count, y.begin() + static_cast<std::ptrdiff_t>(begin));
+  }
 }
 
 }  // namespace
@@ -102,10 +126,22 @@ void SavitzkyGolay::Apply(std::span<const double> x, double dt, int derivative, 
     }
   };
 
+  // The centre weights of a derivative of odd order are odd in the offset, of even order even
+  // (up to rounding in the fit): as pairs they halve the multiplications.
+  const bool odd = derivative % 2 == 1;
+  std::vector<double> pair_weights(half + 1);
+  pair_weights[0] = odd ? 0.0 : centre(static_cast<Eigen::Index>(half));
+  for (std::size_t j = 1; j <= half; ++j) {
+    const double after = centre(static_cast<Eigen::Index>(half + j));
+    const double before = centre(static_cast<Eigen::Index>(half - j));
+    pair_weights[j] = 0.5 * (odd ? after - before : after + before);
+  }
+
   ApplyPerFiniteRun(x, out, window, [&](std::span<const double> run, std::span<double> run_out) {
-    const std::size_t n = run.size();
-    for (std::size_t i = half; i + half < n; ++i) {
-      run_out[i] = centre.dot(Eigen::Map<const Eigen::VectorXd>(run.data() + i - half, window_));
+    if (odd) {
+      ConvolveCentred<true>(run, pair_weights, run_out);
+    } else {
+      ConvolveCentred<false>(run, pair_weights, run_out);
     }
     from_fit(run.first(window), run_out.first(half), -static_cast<int>(half));
     from_fit(run.last(window), run_out.last(half), 1);

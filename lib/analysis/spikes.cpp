@@ -34,6 +34,22 @@ std::vector<Flag> FlagJumps(std::string_view series, const SeriesRows& p, double
   return flags;
 }
 
+std::vector<Flag> FlagOutsideDistance(std::string_view series, FlagCause cause, std::span<const double> signed_distance,
+                                      double tolerance) {
+  std::vector<Flag> flags;
+  for (std::size_t k = 0; k < signed_distance.size(); ++k) {
+    const double outside = -signed_distance[k];
+    if (!(outside > tolerance)) continue;  // NaN: not checked
+    if (!flags.empty() && flags.back().samples.end == k) {
+      flags.back().samples.end = k + 1;
+      flags.back().worst = std::max(flags.back().worst, outside);
+    } else {
+      flags.push_back({std::string(series), cause, {k, k + 1}, outside});
+    }
+  }
+  return flags;
+}
+
 std::vector<Flag> FlagNearZeroForce(std::string_view foot, std::span<const double> fz,
                                     std::span<const std::uint8_t> in_contact) {
   std::vector<Flag> flags;

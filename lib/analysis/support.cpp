@@ -1,6 +1,8 @@
 #include "analysis/support.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 namespace zmpkit {
@@ -43,7 +45,9 @@ void ComputeSupport(ZmpAnalysis& a) {
 
 void FlagSpikes(ZmpAnalysis& a) {
   const SpikeOptions& spikes = a.options.spikes;
-  auto append = [&](std::vector<Flag> more) { a.flags.insert(a.flags.end(), more.begin(), more.end()); };
+  auto append = [&](std::vector<Flag> more) {
+    a.flags.insert(a.flags.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+  };
   for (const FootAnalysis& foot : a.feet) {
     const std::string& s = foot.geometry.sensor;
     append(FlagNearZeroForce(s, foot.fz, foot.contact.in_contact));
@@ -57,7 +61,15 @@ void FlagSpikes(ZmpAnalysis& a) {
     const ZmpSeries* series = a.FindZmp(name);
     if (series == nullptr) continue;
     append(FlagJumps(name, series->p, a.dt, spikes.max_speed_mps));
-    if (!a.feet.empty()) append(FlagOutside(name, FlagCause::kOutsideSupport, series->p, support, 0.0));
+    if (a.feet.empty()) continue;
+    // A series with a margin has its distance to the support polygon at every sample already.
+    const auto margin =
+        std::find_if(a.margins.begin(), a.margins.end(), [&](const auto& m) { return m.first == name; });
+    if (margin != a.margins.end()) {
+      append(FlagOutsideDistance(name, FlagCause::kOutsideSupport, margin->second, 0.0));
+    } else {
+      append(FlagOutside(name, FlagCause::kOutsideSupport, series->p, support, 0.0));
+    }
   }
   a.sweep.clear();
   for (const FootAnalysis& foot : a.feet) {

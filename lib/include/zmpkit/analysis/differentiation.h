@@ -42,6 +42,13 @@ class Differentiator {
   void Derivative(std::span<const double> x, int derivative, std::span<double> out) const;
   /// The `derivative`-th derivative of a signal Smooth already smoothed (differentiation only).
   void DifferentiateSmoothed(std::span<const double> smoothed, int derivative, std::span<double> out) const;
+  /// Smooth of several signals of one length, the same numbers, faster (FiltFiltRows).
+  void SmoothRows(std::span<const std::span<const double>> x, std::span<const std::span<double>> out) const;
+  /// Derivative of several signals of one length, the same numbers, faster (FiltFiltRows). Unlike
+  /// the one-signal forms, out[r] may be x[r] itself (a derivative in place); no out[r] may overlap
+  /// another input.
+  void DerivativeRows(std::span<const std::span<const double>> x, int derivative,
+                      std::span<const std::span<double>> out) const;
   /// The `derivative`-th derivative of the signal by finite differences, without smoothing.
   void RawDerivative(std::span<const double> x, int derivative, std::span<double> out) const;
 

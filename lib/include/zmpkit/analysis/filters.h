@@ -21,11 +21,15 @@
 
 namespace zmpkit {
 
+/// Whether every sample of `x` is finite (true for an empty `x`).
+bool AllFinite(std::span<const double> x);
+
 /// The maximal runs of finite samples of `x` (NaN and ±Inf end a run), in order.
 std::vector<SampleInterval> FiniteRuns(std::span<const double> x);
 
 /// The filters' NaN rule in one place: calls `filter(run of x, same run of out)` on each maximal
-/// run of finite samples at least `min_run` long and sets every other output to NaN.
+/// run of finite samples at least `min_run` long, which must write every output of its run, and
+/// sets every other output to NaN.
 /// @pre out.size() == x.size(), out does not overlap x (ZMPKIT_DEMAND)
 void ApplyPerFiniteRun(std::span<const double> x, std::span<double> out, std::size_t min_run,
                        const std::function<void(std::span<const double>, std::span<double>)>& filter);
@@ -139,6 +143,15 @@ std::vector<SecondOrderSection> DesignButterworthLowPass(int order, double cutof
 /// NaN. No sections: the runs are copied.
 /// @pre out.size() == x.size(), out does not overlap x (ZMPKIT_DEMAND)
 void FiltFilt(std::span<const SecondOrderSection> sections, std::span<const double> x, std::span<double> out);
+
+/// FiltFilt of several series at once, `out[r]` = FiltFilt(sections, x[r]) to the last bit, only
+/// faster: the filter's recursion is a chain of dependent multiply-adds, so rows without masked
+/// samples are filtered a few at a time, interleaved, their chains overlapping in the CPU. Rows
+/// with masked samples take FiltFilt's run-by-run path.
+/// @pre x.size() == out.size(), out[r].size() == x[r].size(), no output overlaps an input
+///      (ZMPKIT_DEMAND for the sizes)
+void FiltFiltRows(std::span<const SecondOrderSection> sections, std::span<const std::span<const double>> x,
+                  std::span<const std::span<double>> out);
 
 /// Magnitude of the single-pass frequency response at f_hz (for tests and for stating on figures).
 /// @pre sample_rate_hz > 0 finite (ZMPKIT_DEMAND)

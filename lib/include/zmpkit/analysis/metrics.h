@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <vector>
 
 namespace zmpkit {
 
@@ -33,6 +34,24 @@ ErrorStats CompareSeries(std::span<const double> a, std::span<const double> b, s
 ErrorStats CompareSeries2(std::span<const double> ax, std::span<const double> ay, std::span<const double> bx,
                           std::span<const double> by, std::span<const double> t,
                           std::span<const std::uint8_t> use = {});
+
+/// The error statistics of two planar series per axis and in the plane.
+struct PlanarErrorStats {
+  ErrorStats x;       ///< CompareSeries of the x components
+  ErrorStats y;       ///< CompareSeries of the y components
+  ErrorStats planar;  ///< CompareSeries2
+};
+
+/// PlanarErrorStats of (ax, ay) - (bx, by) over every sample (entry 0) and, in the same pass, over
+/// each group of samples: entry g + 1 covers the samples with group[i] == g, for g < groups (a
+/// sample of any other group value counts in entry 0 only). The numbers are those of
+/// CompareSeries and CompareSeries2 with the matching masks, to the last bit; one pass instead of
+/// 3 (1 + groups), with the running sums of the groups side by side rather than one after another.
+/// @pre ax, ay, bx, by, t and group of one length (ZMPKIT_DEMAND)
+std::vector<PlanarErrorStats> ComparePlanarByGroup(std::span<const double> ax, std::span<const double> ay,
+                                                   std::span<const double> bx, std::span<const double> by,
+                                                   std::span<const double> t, std::span<const std::uint8_t> group,
+                                                   std::size_t groups);
 
 /// The time lag of one signal behind another, from their cross-correlation.
 struct LagEstimate {

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,14 @@ namespace zmpkit {
 
 /// Rows are series (one coordinate over time), contiguous so filters run along them.
 using SeriesRows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// Rows [first, first + count) of `rows` (all of them), as the spans the filters that take several
+/// series at once read.
+/// @pre the rows exist (ZMPKIT_DEMAND)
+std::vector<std::span<const double>> RowsToRead(const SeriesRows& rows, Eigen::Index first, Eigen::Index count);
+std::vector<std::span<const double>> RowsToRead(const SeriesRows& rows);
+/// Every row of `rows`, as the spans the filters that take several series at once write.
+std::vector<std::span<double>> RowsToWrite(SeriesRows& rows);
 
 /// A foot as the analysis sees it: a force/torque sensor whose wrench was logged, and the sole on
 /// the sensor's link (if the model has one).

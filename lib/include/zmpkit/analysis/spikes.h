@@ -41,6 +41,12 @@ std::vector<Flag> FlagJumps(std::string_view series, const SeriesRows& p, double
 std::vector<Flag> FlagNearZeroForce(std::string_view foot, std::span<const double> fz,
                                     std::span<const std::uint8_t> in_contact);
 
+/// Intervals where a point's signed distance to its sample's polygon (positive inside, NaN where
+/// unknown or not checked) is below -tolerance: FlagOutside from distances already at hand (a
+/// margin series).
+std::vector<Flag> FlagOutsideDistance(std::string_view series, FlagCause cause, std::span<const double> signed_distance,
+                                      double tolerance);
+
 /// Intervals where a point lies further than `tolerance` outside a per-sample polygon, on the samples
 /// where `use` is set (empty: all). polygons(k) gives sample k's polygon; an empty one skips it.
 /// For kOutsideSupport `tolerance` is 0.

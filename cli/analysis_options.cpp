@@ -1,0 +1,77 @@
+#include "analysis_options.h"
+
+#include <fmt/format.h>
+
+#include "exit_codes.h"
+#include "zmpkit/io/importer.h"
+
+namespace zmpkit::cli {
+
+std::optional<ImportedTrial> ImportForCli(const std::string& path, const std::string& format, const std::string& model);
+
+AnalysisOptions AnalysisCommandLine::Resolved() const {
+  AnalysisOptions resolved = options;
+  resolved.derivatives.lowpass.enabled = !no_lowpass;
+  resolved.derivatives.savitzky_golay.enabled = !no_savitzky_golay;
+  resolved.compensate_mass_below_sensor = !no_mass_compensation;
+  if (wrench_lowpass_hz > 0.0) {
+    resolved.wrench_lowpass.enabled = true;
+    resolved.wrench_lowpass.cutoff_hz = wrench_lowpass_hz;
+  }
+  return resolved;
+}
+
+void AddAnalysisOptions(CLI::App* cmd, AnalysisCommandLine& c) {
+  AnalysisOptions& o = c.options;
+  cmd->add_option("TRIAL", c.path, "A trial: a folder with trial.yaml, a manifest, or a log file / base name")->required();
+  cmd->add_option("--format", c.format, "Force an importer");
+  cmd->add_option("--model", c.model, "A robot model, overriding the trial's");
+  cmd->add_option("--lowpass-hz", o.derivatives.lowpass.cutoff_hz, "Motion smoothing: Butterworth cut-off [Hz]")
+      ->capture_default_str();
+  cmd->add_option("--lowpass-order", o.derivatives.lowpass.order, "Motion smoothing: Butterworth order (run twice)")
+      ->capture_default_str();
+  cmd->add_flag("--no-lowpass", c.no_lowpass, "No motion smoothing before differentiation");
+  cmd->add_option("--sg-window", o.derivatives.savitzky_golay.window_s, "Savitzky-Golay window [s]")->capture_default_str();
+  cmd->add_option("--sg-order", o.derivatives.savitzky_golay.order, "Savitzky-Golay polynomial order")->capture_default_str();
+  cmd->add_flag("--no-savitzky-golay", c.no_savitzky_golay, "Central finite differences instead of Savitzky-Golay");
+  cmd->add_option("--wrench-lowpass-hz", c.wrench_lowpass_hz, "Smooth the foot wrenches too, at this cut-off [Hz]");
+  cmd->add_option("--contact-on", o.contact.on_threshold_N, "Contact: F_z to make contact [N]")->capture_default_str();
+  cmd->add_option("--contact-off", o.contact.off_threshold_N, "Contact: F_z below which contact breaks [N]")
+      ->capture_default_str();
+  cmd->add_option("--min-contact", o.contact.min_on_s, "Contact: shorter contacts are dropped [s]")->capture_default_str();
+  cmd->add_option("--min-gap", o.contact.min_off_s, "Contact: shorter gaps are bridged [s]")->capture_default_str();
+  cmd->add_option("--max-zmp-speed", o.spikes.max_speed_mps, "A ZMP faster than this jumps [m/s]")->capture_default_str();
+  cmd->add_option("--outside-sole", o.spikes.max_outside_sole_m, "A CoP this far outside its sole is flagged [m]")
+      ->capture_default_str();
+  cmd->add_option("--h-ref", o.h_ref_m, "Eq.6's CoM height [m] (default: the mean CoM height)");
+  cmd->add_option("--plane-z", o.plane_z_m, "The ZMP plane's height [m] (default: the trial's, the floor)");
+  cmd->add_flag("--no-mass-compensation", c.no_mass_compensation, "Do not add back the mass below the foot sensors");
+  cmd->add_option("--sweep", o.sweep_thresholds_N, "Force thresholds of the sensitivity sweep [N]")->delimiter(',');
+  cmd->add_option("--max-lag", o.max_lag_s, "Cross-correlation lag range [s]")->capture_default_str();
+}
+
+std::optional<ZmpAnalysis> ImportAndAnalyze(const AnalysisCommandLine& line, std::string_view verb, int& exit_code) {
+  std::optional<ImportedTrial> imported = ImportForCli(line.path, line.format, line.model);
+  if (!imported) {
+    exit_code = kBadInput;
+    return std::nullopt;
+  }
+  const AnalysisOptions options = line.Resolved();
+  // Settings wrong for this trial's rate (a cut-off above Nyquist) are a usage error, not bad input.
+  const TimeBase& time = imported->trial.time();
+  if (time.size() >= 2) {
+    const std::string problem = CheckAnalysisOptions(options, time.duration() / static_cast<double>(time.size() - 1));
+    if (!problem.empty()) {
+      fmt::print(stderr, "zmpkit {}: error: {}\n", verb, problem);
+      exit_code = kUsage;
+      return std::nullopt;
+    }
+  }
+  CollectingSink sink;
+  std::optional<ZmpAnalysis> analysis = Analyze(imported->trial, options, sink, line.path);
+  PrintDiagnostics(sink);
+  if (!analysis) exit_code = kBadInput;
+  return analysis;
+}
+
+}  // namespace zmpkit::cli

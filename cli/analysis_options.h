@@ -1,0 +1,31 @@
+#pragma once
+// The analysis settings as command-line options, shared by every verb that analyses a trial
+// (`zmpkit analyze`, `zmpkit figures`): one list of flags, one meaning, one place to document them.
+
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "zmpkit/analysis/analysis.h"
+
+namespace zmpkit::cli {
+
+struct AnalysisCommandLine {
+  std::string path, format, model;
+  bool no_savitzky_golay{false}, no_lowpass{false}, no_mass_compensation{false};
+  double wrench_lowpass_hz{0.0};
+  AnalysisOptions options;
+
+  /// The options with the on/off flags applied.
+  AnalysisOptions Resolved() const;
+};
+
+/// TRIAL, --format, --model and every analysis setting.
+void AddAnalysisOptions(CLI::App* command, AnalysisCommandLine& line);
+
+/// Imports and analyses the trial, printing diagnostics. nullopt with `exit_code` set (2 for a
+/// setting wrong for the trial's rate, 3 for an input that cannot be read or analysed).
+std::optional<ZmpAnalysis> ImportAndAnalyze(const AnalysisCommandLine& line, std::string_view verb, int& exit_code);
+
+}  // namespace zmpkit::cli

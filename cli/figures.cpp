@@ -1,0 +1,109 @@
+// `zmpkit figures TRIAL --out DIR`: the figure set of one trial (lib/render): the paper's Fig.3, 4, 6
+// and 7 and the top view, stability margin, foot forces and ZMP error, each as PNG, PDF and SVG with
+// the numbers behind it as CSV. The analysis settings are the same options as `zmpkit analyze`.
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "analysis_options.h"
+#include "exit_codes.h"
+#include "verbs.h"
+#include "zmpkit/render/cairo_renderer.h"
+#include "zmpkit/render/figures.h"
+
+namespace zmpkit::cli {
+namespace {
+
+struct FiguresCommand {
+  AnalysisCommandLine analysis;
+  std::string out;
+  std::vector<std::string> formats{"png", "pdf", "svg"};
+  double dpi{300.0};
+  std::string column{"single"};
+  std::vector<double> window;
+};
+
+bool WriteText(const std::filesystem::path& path, const std::string& text, CollectingSink& sink) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.flush();
+  if (!out) sink.Error(path.string(), 0, 0, "cannot write the file");
+  return static_cast<bool>(out);
+}
+
+int RunFigures(const FiguresCommand& c) {
+  std::vector<render::ImageFormat> formats;
+  for (const std::string& name : c.formats) {
+    if (name == "png") formats.push_back(render::ImageFormat::kPng);
+    else if (name == "pdf") formats.push_back(render::ImageFormat::kPdf);
+    else if (name == "svg") formats.push_back(render::ImageFormat::kSvg);
+    else {
+      fmt::print(stderr, "zmpkit figures: error: --formats: '{}' is not a format; expected png, pdf or svg\n", name);
+      return kUsage;
+    }
+  }
+  render::FigureSetOptions set_options;
+  set_options.column = c.column == "double" ? render::FigureSetOptions::Column::kDouble
+                                            : render::FigureSetOptions::Column::kSingle;
+  if (!c.window.empty()) {
+    if (c.window.size() != 2 || !(c.window[0] < c.window[1])) {
+      fmt::print(stderr, "zmpkit figures: error: --window takes two times T0 T1 with T0 < T1\n");
+      return kUsage;
+    }
+    set_options.t_begin = c.window[0];
+    set_options.t_end = c.window[1];
+  }
+  int exit_code = kSuccess;
+  std::optional<ZmpAnalysis> analysis = ImportAndAnalyze(c.analysis, "figures", exit_code);
+  if (!analysis) return exit_code;
+
+  const render::FigureSet set = render::BuildFigureSet(*analysis, set_options);
+  for (const std::string& reason : set.skipped) fmt::print(stderr, "{}: note: skipped {}\n", c.analysis.path, reason);
+  std::error_code error;
+  std::filesystem::create_directories(c.out, error);
+  if (error) {
+    fmt::print(stderr, "{}: error: cannot make the output folder: {}\n", c.out, error.message());
+    return kOutputFailed;
+  }
+  render::RenderOptions render_options;
+  render_options.dpi = c.dpi;
+  CollectingSink sink;
+  bool ok = true;
+  for (const render::FigureWithData& figure : set.figures) {
+    const std::filesystem::path stem = std::filesystem::path(c.out) / figure.figure.name;
+    for (render::ImageFormat format : formats) {
+      std::filesystem::path file = stem;
+      file += "." + std::string(render::Extension(format));
+      ok = render::RenderFigure(figure.figure, format, file, render_options, sink) && ok;
+    }
+    std::filesystem::path csv = stem;
+    csv += ".csv";
+    ok = WriteText(csv, render::FigureCsv(figure), sink) && ok;
+    fmt::print("{}\n", stem.string());
+  }
+  PrintDiagnostics(sink);
+  return ok ? kSuccess : kOutputFailed;
+}
+
+}  // namespace
+
+void RegisterFiguresVerb(CLI::App& app, VerbRunner& runner) {
+  auto c = std::make_shared<FiguresCommand>();
+  CLI::App* cmd = app.add_subcommand("figures", "Draw the figure set (Fig.3, 4, 6, 7, top view, margins, forces, error)");
+  AddAnalysisOptions(cmd, c->analysis);
+  cmd->add_option("--out", c->out, "The folder for the figures (PNG, PDF, SVG) and their CSVs")->required();
+  cmd->add_option("--formats", c->formats, "Which formats: png, pdf, svg")->delimiter(',')->capture_default_str();
+  cmd->add_option("--dpi", c->dpi, "PNG resolution")->capture_default_str()->check(CLI::Range(30.0, 1200.0));
+  cmd->add_option("--column", c->column, "Figure width: a journal's single (84 mm) or double (174 mm) column")
+      ->check(CLI::IsMember({"single", "double"}))
+      ->capture_default_str();
+  cmd->add_option("--window", c->window, "Only the time span T0 T1 [s]")->expected(2);
+  cmd->callback([c, &runner] { runner = [c] { return RunFigures(*c); }; });
+}
+
+}  // namespace zmpkit::cli

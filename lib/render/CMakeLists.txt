@@ -1,0 +1,35 @@
+# zmpkit::render: what to draw (scene.h, the figure set) and the cairo renderer that draws it to
+# PNG, PDF and SVG with real fonts. Depends on zmpkit::core; never prints, exits or opens a window.
+# cairo (libcairo2-dev, with fontconfig) is the 2-D vector graphics library (DESIGN.md).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(cairo REQUIRED IMPORTED_TARGET GLOBAL cairo)  # GLOBAL: the render tests call cairo too
+
+add_library(zmpkit_render)
+add_library(zmpkit::render ALIAS zmpkit_render)
+set_target_properties(zmpkit_render PROPERTIES OUTPUT_NAME zmpkit_render EXPORT_NAME render
+                                               VERSION ${PROJECT_VERSION} SOVERSION 0)
+target_sources(zmpkit_render PRIVATE
+  # the figure set: Figures (scene.h) and their CSVs from a ZmpAnalysis
+  figures.cpp
+  figure_assembly.cpp
+  figure_csv.cpp
+  figure_notes.cpp
+  figure_styles.cpp
+  reference_figures.cpp
+  sensor_figures.cpp
+  top_view.cpp
+  # the cairo renderer: layout, ticks, legend, decimation, drawing, files
+  cairo_renderer.cpp
+  axes.cpp
+  decimate.cpp
+  file_output.cpp
+  geometry.cpp
+  image.cpp
+  layout.cpp
+  legend.cpp
+  painter.cpp
+  text.cpp
+  ticks.cpp
+)
+target_include_directories(zmpkit_render PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # render/... private headers
+target_link_libraries(zmpkit_render PUBLIC zmpkit::core PRIVATE PkgConfig::cairo)
