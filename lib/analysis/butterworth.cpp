@@ -109,13 +109,16 @@ ZMPKIT_VECTOR_CLONES void FilterPass(std::span<const SecondOrderSection> section
       z2[l] = start.z2;
       input[l] = start.output;
     }
+    // The coefficients as locals: the compiler cannot tell that writing the samples leaves the
+    // section alone, and would load them again for every sample.
+    const double b0 = s.b0, b1 = s.b1, b2 = s.b2, a1 = s.a1, a2 = s.a2;
     double* sample = first;
     for (std::size_t k = 0; k < n; ++k, sample += step) {
       for (std::size_t l = 0; l < Lanes; ++l) {
         const double in = sample[l];
-        const double out = s.b0 * in + z1[l];
-        z1[l] = s.b1 * in - s.a1 * out + z2[l];
-        z2[l] = s.b2 * in - s.a2 * out;
+        const double out = b0 * in + z1[l];
+        z1[l] = b1 * in - a1 * out + z2[l];
+        z2[l] = b2 * in - a2 * out;
         sample[l] = out;
       }
     }
@@ -162,18 +165,22 @@ void FiltFiltLanes(std::span<const SecondOrderSection> sections, const std::span
 // How many rows FiltFiltRows filters together.
 constexpr std::size_t kFiltFiltLanes = 4;
 
-// Rows x[batch[l]] into out[batch[l]], finite throughout and of one length, as lanes.
-template <std::size_t Lanes>
+// Rows x[batch[l]] into out[batch[l]], finite throughout and of one length, as lanes: as many
+// lanes as the batch has rows, up to MaxLanes.
+template <std::size_t MaxLanes>
 void FiltFiltBatch(std::span<const SecondOrderSection> sections, std::span<const std::span<const double>> x,
                    std::span<const std::span<double>> out, std::span<const std::size_t> batch,
                    std::vector<double>& work) {
-  std::span<const double> runs[Lanes];
-  std::span<double> outs[Lanes];
-  for (std::size_t l = 0; l < Lanes; ++l) {
-    runs[l] = x[batch[l]];
-    outs[l] = out[batch[l]];
+  if constexpr (MaxLanes > 0) {
+    if (batch.size() < MaxLanes) return FiltFiltBatch<MaxLanes - 1>(sections, x, out, batch, work);
+    std::span<const double> runs[MaxLanes];
+    std::span<double> outs[MaxLanes];
+    for (std::size_t l = 0; l < MaxLanes; ++l) {
+      runs[l] = x[batch[l]];
+      outs[l] = out[batch[l]];
+    }
+    FiltFiltLanes<MaxLanes>(sections, runs, outs, work);
   }
-  FiltFiltLanes<Lanes>(sections, runs, outs, work);
 }
 
 }  // namespace
@@ -232,15 +239,8 @@ void FiltFiltRows(std::span<const SecondOrderSection> sections, std::span<const 
   // Rows finite throughout are one run each: they go kFiltFiltLanes at a time. Any other row (a
   // masked sample, too short) takes FiltFilt's run-by-run path.
   std::vector<std::size_t> batch;
-  static_assert(kFiltFiltLanes == 4, "the switch below has a case for each batch size");
   const auto flush = [&] {
-    switch (batch.size()) {
-      case 0: break;
-      case 1: FiltFiltBatch<1>(sections, x, out, batch, work); break;
-      case 2: FiltFiltBatch<2>(sections, x, out, batch, work); break;
-      case 3: FiltFiltBatch<3>(sections, x, out, batch, work); break;
-      default: FiltFiltBatch<kFiltFiltLanes>(sections, x, out, batch, work); break;
-    }
+    FiltFiltBatch<kFiltFiltLanes>(sections, x, out, batch, work);
     batch.clear();
   };
   for (std::size_t r = 0; r < x.size(); ++r) {

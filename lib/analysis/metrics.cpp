@@ -67,13 +67,18 @@ struct CenteredSignal {
   std::vector<double> defined;
 };
 
+// Samples appended one by one: a vector made full of zeros first would write every sample twice.
+void AppendCentered(double x, double mean, std::vector<double>& value, std::vector<double>& defined) {
+  const bool known = std::isfinite(x);
+  value.push_back(known ? x - mean : 0.0);
+  defined.push_back(known ? 1.0 : 0.0);
+}
+
 CenteredSignal Center(std::span<const double> x, double mean) {
-  CenteredSignal centered{std::vector<double>(x.size(), 0.0), std::vector<double>(x.size(), 0.0)};
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x[i])) continue;
-    centered.value[i] = x[i] - mean;
-    centered.defined[i] = 1.0;
-  }
+  CenteredSignal centered;
+  centered.value.reserve(x.size());
+  centered.defined.reserve(x.size());
+  for (const double v : x) AppendCentered(v, mean, centered.value, centered.defined);
   return centered;
 }
 
@@ -89,21 +94,24 @@ struct LagCorrelation {
 /// samples on either side, so that every lag runs over all of a (an undefined partner adds exact
 /// zeros) and the lags of one sample of a read consecutive entries. Each lag's sums still add
 /// their terms in the order of a's samples.
-ZMPKIT_VECTOR_CLONES std::vector<LagCorrelation> CorrelateAtLags(const CenteredSignal& a, const CenteredSignal& b,
-                                                                 std::size_t max_lag) {
+ZMPKIT_VECTOR_CLONES std::vector<LagCorrelation> CorrelateAtLags(const CenteredSignal& a, std::span<const double> b,
+                                                                 double mean_b, std::size_t max_lag) {
   const std::size_t n = a.value.size();
   const std::size_t lags = 2 * max_lag + 1;
-  // Sample m of b at n - 1 - m + max_lag: lag index j (lag j - max_lag) pairs a[i] with entry
-  // n - 1 - i + j.
   constexpr std::size_t kGroup = 4;
-  const std::size_t padded = n + 2 * max_lag + kGroup - 1;  // the last group may read past the last lag
-  std::vector<double> b_value(padded, 0.0), b_square(padded, 0.0), b_defined(padded, 0.0);
-  for (std::size_t m = 0; m < n; ++m) {
-    const std::size_t r = n - 1 - m + max_lag;
-    b_value[r] = b.value[m];
-    b_square[r] = b.value[m] * b.value[m];
-    b_defined[r] = b.defined[m];
+  // Sample m of b, centred, at n - 1 - m + max_lag: lag index j (lag j - max_lag) pairs a[i] with
+  // entry n - 1 - i + j. The last group may read kGroup - 1 entries past the last lag's.
+  const std::size_t padded = n + 2 * max_lag + kGroup - 1;
+  std::vector<double> b_value, b_square, b_defined;
+  for (std::vector<double>* entries : {&b_value, &b_square, &b_defined}) {
+    entries->reserve(padded);
+    entries->assign(max_lag, 0.0);
   }
+  for (std::size_t m = n; m-- > 0;) {
+    AppendCentered(b[m], mean_b, b_value, b_defined);
+    b_square.push_back(b_value.back() * b_value.back());
+  }
+  for (std::vector<double>* entries : {&b_value, &b_square, &b_defined}) entries->resize(padded, 0.0);
   std::vector<double> sum_ab(lags, 0.0), sum_aa(lags, 0.0), sum_bb(lags, 0.0), pairs(lags, 0.0);
   for (std::size_t first = 0; first < lags; first += kGroup) {
     using Group = Eigen::Array<double, kGroup, 1>;
@@ -231,9 +239,8 @@ LagEstimate EstimateLag(std::span<const double> a, std::span<const double> b, do
   const std::ptrdiff_t max_lag = static_cast<std::ptrdiff_t>(std::min(lag_range, longest_lag));
   if (both == 0 || max_lag < 1) return estimate;
 
-  const CenteredSignal centered_a = Center(a, mean_a);
-  const CenteredSignal centered_b = Center(b, mean_b);
-  const std::vector<LagCorrelation> by_lag = CorrelateAtLags(centered_a, centered_b, static_cast<std::size_t>(max_lag));
+  const std::vector<LagCorrelation> by_lag =
+      CorrelateAtLags(Center(a, mean_a), b, mean_b, static_cast<std::size_t>(max_lag));
   std::size_t best = by_lag.size();
   std::size_t largest_overlap = 0;
   for (std::size_t j = 0; j < by_lag.size(); ++j) {

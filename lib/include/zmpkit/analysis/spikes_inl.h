@@ -28,13 +28,15 @@ std::vector<ThresholdSweepRow> SweepForceThreshold(std::span<const double> fz, c
                                                    PolygonAt sole_polygons, std::span<const double> thresholds,
                                                    double dt, double outside_tolerance) {
   const std::size_t n = fz.size();
-  // What a sample contributes when kept does not depend on the threshold: its step to the next
-  // sample and whether it lies outside the sole are found once, not once per threshold.
+  // What a sample contributes when kept does not depend on the threshold: whether its CoP is
+  // known, its step to the next sample and whether it lies outside the sole are found once, not
+  // once per threshold.
+  std::vector<std::uint8_t> cop_known(n, 0), outside(n, 0);
   std::vector<double> step(n, 0.0);
-  std::vector<std::uint8_t> outside(n, 0);
   for (std::size_t k = 0; k < n; ++k) {
     const auto K = static_cast<Eigen::Index>(k);
-    if (!std::isfinite(cop_eq8(0, K)) || !std::isfinite(cop_eq8(1, K))) continue;
+    cop_known[k] = std::isfinite(fz[k]) && std::isfinite(cop_eq8(0, K)) && std::isfinite(cop_eq8(1, K));
+    if (!cop_known[k]) continue;
     if (k + 1 < n) step[k] = std::hypot(cop_eq8(0, K + 1) - cop_eq8(0, K), cop_eq8(1, K + 1) - cop_eq8(1, K));
     const auto& sole = sole_polygons(k);
     outside[k] =
@@ -44,10 +46,7 @@ std::vector<ThresholdSweepRow> SweepForceThreshold(std::span<const double> fz, c
   for (double threshold : thresholds) {
     ThresholdSweepRow row;
     row.threshold_N = threshold;
-    auto kept = [&](std::size_t k) {
-      const auto K = static_cast<Eigen::Index>(k);
-      return std::isfinite(fz[k]) && fz[k] >= threshold && std::isfinite(cop_eq8(0, K)) && std::isfinite(cop_eq8(1, K));
-    };
+    auto kept = [&](std::size_t k) { return cop_known[k] && fz[k] >= threshold; };
     for (std::size_t k = 0; k < n; ++k) {
       if (!kept(k)) {
         ++row.masked_samples;
