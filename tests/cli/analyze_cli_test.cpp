@@ -16,12 +16,7 @@ namespace {
 using testing::CliRun;
 using testing::RunCli;
 
-std::string TempDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "zmpkit_analyze_cli_" + name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::string TempDir(const std::string& name) { return testing::FreshTempDir("analyze_cli_" + name); }
 
 std::string FirstLine(const std::filesystem::path& file) {
   std::ifstream in(file);

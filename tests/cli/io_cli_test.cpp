@@ -16,12 +16,7 @@ namespace {
 using testing::CliRun;
 using testing::RunCli;
 
-std::string TempDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "zmpkit_io_cli_" + name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::string TempDir(const std::string& name) { return testing::FreshTempDir("io_cli_" + name); }
 
 TEST(IoCli, InfoSummarizesEachFileAndJsonParses) {
   const std::string dir = TempDir("info");

@@ -36,4 +36,11 @@ CliRun RunCli(const std::string& arguments) {
   return run;
 }
 
+std::string FreshTempDir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "zmpkit_" + name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 }  // namespace zmpkit::testing

@@ -15,4 +15,8 @@ struct CliRun {
 /// file of its own (by process id and call count), so tests run in parallel by ctest never mix them.
 CliRun RunCli(const std::string& arguments);
 
+/// An empty folder of the test's own under gtest's temporary directory, `zmpkit_<name>` (made anew:
+/// whatever an earlier run left there is removed).
+std::string FreshTempDir(const std::string& name);
+
 }  // namespace zmpkit::testing
