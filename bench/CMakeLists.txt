@@ -15,3 +15,8 @@ target_link_libraries(import_bench PRIVATE zmpkit::core benchmark::benchmark fmt
 add_executable(analysis_bench analysis_bench.cpp)
 target_link_libraries(analysis_bench PRIVATE zmpkit::core benchmark::benchmark)
 target_compile_definitions(analysis_bench PRIVATE ZMPKIT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+# Video: frames of a sample walk drawn and encoded to 1280x720 H.264, per layout (issue #6).
+add_executable(video_bench video_bench.cpp)
+target_link_libraries(video_bench PRIVATE zmpkit::core zmpkit::render benchmark::benchmark)
+target_compile_definitions(video_bench PRIVATE ZMPKIT_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

@@ -7,6 +7,7 @@ add_executable(zmpkit_cli
   simulate.cpp  # zmpkit simulate (samples/sim)
   analyze.cpp analysis_options.cpp  # zmpkit analyze (lib/analysis)
   figures.cpp  # zmpkit figures (lib/render)
+  video.cpp  # zmpkit video (lib/render)
 )
 set_target_properties(zmpkit_cli PROPERTIES OUTPUT_NAME zmpkit)
 target_include_directories(zmpkit_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

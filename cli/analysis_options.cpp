@@ -50,7 +50,8 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisCommandLine& c) {
   cmd->add_option("--max-lag", o.max_lag_s, "Cross-correlation lag range [s]")->capture_default_str();
 }
 
-std::optional<ZmpAnalysis> ImportAndAnalyze(const AnalysisCommandLine& line, std::string_view verb, int& exit_code) {
+std::optional<AnalyzedTrial> ImportAndAnalyzeTrial(const AnalysisCommandLine& line, std::string_view verb,
+                                                   int& exit_code) {
   std::optional<ImportedTrial> imported = ImportForCli(line.path, line.format, line.model);
   if (!imported) {
     exit_code = kBadInput;
@@ -70,8 +71,17 @@ std::optional<ZmpAnalysis> ImportAndAnalyze(const AnalysisCommandLine& line, std
   CollectingSink sink;
   std::optional<ZmpAnalysis> analysis = Analyze(imported->trial, options, sink, line.path);
   PrintDiagnostics(sink);
-  if (!analysis) exit_code = kBadInput;
-  return analysis;
+  if (!analysis) {
+    exit_code = kBadInput;
+    return std::nullopt;
+  }
+  return AnalyzedTrial{std::move(*imported), std::move(*analysis)};
+}
+
+std::optional<ZmpAnalysis> ImportAndAnalyze(const AnalysisCommandLine& line, std::string_view verb, int& exit_code) {
+  std::optional<AnalyzedTrial> analyzed = ImportAndAnalyzeTrial(line, verb, exit_code);
+  if (!analyzed) return std::nullopt;
+  return std::move(analyzed->analysis);
 }
 
 }  // namespace zmpkit::cli

@@ -1,6 +1,6 @@
 #pragma once
 // The analysis settings as command-line options, shared by every verb that analyses a trial
-// (`zmpkit analyze`, `zmpkit figures`): one list of flags, one meaning, one place to document them.
+// (`zmpkit analyze`, `zmpkit figures`, `zmpkit video`): one list of flags, one meaning, one place to document them.
 
 #include <optional>
 #include <string>
@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "zmpkit/analysis/analysis.h"
+#include "zmpkit/io/importer.h"
 
 namespace zmpkit::cli {
 
@@ -27,5 +28,14 @@ void AddAnalysisOptions(CLI::App* command, AnalysisCommandLine& line);
 /// Imports and analyses the trial, printing diagnostics. nullopt with `exit_code` set (2 for a
 /// setting wrong for the trial's rate, 3 for an input that cannot be read or analysed).
 std::optional<ZmpAnalysis> ImportAndAnalyze(const AnalysisCommandLine& line, std::string_view verb, int& exit_code);
+
+/// The trial and its analysis, for the verbs that draw the robot too.
+struct AnalyzedTrial {
+  ImportedTrial imported;
+  ZmpAnalysis analysis;
+};
+/// As ImportAndAnalyze, keeping the trial.
+std::optional<AnalyzedTrial> ImportAndAnalyzeTrial(const AnalysisCommandLine& line, std::string_view verb,
+                                                   int& exit_code);
 
 }  // namespace zmpkit::cli

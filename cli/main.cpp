@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   RegisterSimulateVerb(app, runner);
   RegisterAnalyzeVerb(app, runner);
   RegisterFiguresVerb(app, runner);
+  RegisterVideoVerb(app, runner);
 
   try {
     app.parse(argc, argv);

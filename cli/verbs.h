@@ -15,5 +15,6 @@ void RegisterIoVerbs(CLI::App& app, VerbRunner& runner);  ///< `zmpkit info`, `z
 void RegisterSimulateVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit simulate` (simulate.cpp, samples/sim)
 void RegisterAnalyzeVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit analyze` (analyze.cpp, lib/analysis)
 void RegisterFiguresVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit figures` (figures.cpp, lib/render)
+void RegisterVideoVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit video` (video.cpp, lib/render)
 
 }  // namespace zmpkit::cli

@@ -65,3 +65,9 @@ add_dependencies(analyze_cli_test zmpkit_cli)
 zmpkit_add_test(render_test SOURCES render/ticks_test.cpp render/decimate_test.cpp render/cairo_renderer_test.cpp
   render/figures_test.cpp LIBS zmpkit::render PkgConfig::cairo ${CMAKE_DL_LIBS})
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/render's private headers
+
+# render: the video's frames (scenes at an instant), schedule, H.264 file (checked with ffprobe and
+# ffmpeg from Debian's ffmpeg package) and `zmpkit video`
+zmpkit_add_test(video_test SOURCES render/frame_scenes_test.cpp render/video_test.cpp LIBS zmpkit::render
+  fmt::fmt)
+add_dependencies(video_test zmpkit_cli)

@@ -3,6 +3,12 @@
 # cairo (libcairo2-dev, with fontconfig) is the 2-D vector graphics library (DESIGN.md).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(cairo REQUIRED IMPORTED_TARGET GLOBAL cairo)  # GLOBAL: the render tests call cairo too
+# FFmpeg's libraries (libavcodec-dev, libavformat-dev, libavutil-dev, libswscale-dev): H.264 MP4 video.
+pkg_check_modules(ffmpeg REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+# OpenCV's core and imgproc (libopencv-core-dev, libopencv-imgproc-dev) composite video frames and
+# compare images in the tests. Debian ships OpenCV's CMake package only with the whole of
+# libopencv-dev, so the two libraries are found by hand (cmake/ZmpkitOpenCV.cmake).
+include(${PROJECT_SOURCE_DIR}/cmake/ZmpkitOpenCV.cmake)
 
 add_library(zmpkit_render)
 add_library(zmpkit::render ALIAS zmpkit_render)
@@ -30,6 +36,15 @@ target_sources(zmpkit_render PRIVATE
   painter.cpp
   text.cpp
   ticks.cpp
+  draw_figure.cpp
+  # the video: frames at instants (frame_scenes), drawn into one surface, encoded to H.264
+  frame_scenes.cpp
+  video.cpp
+  video_canvas.cpp
+  video_robot.cpp
+  h264_encoder.cpp
+  encode_pipeline.cpp
 )
 target_include_directories(zmpkit_render PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # render/... private headers
-target_link_libraries(zmpkit_render PUBLIC zmpkit::core PRIVATE PkgConfig::cairo)
+find_package(Threads REQUIRED)
+target_link_libraries(zmpkit_render PUBLIC zmpkit::core PRIVATE Threads::Threads PkgConfig::cairo PkgConfig::ffmpeg zmpkit::opencv)

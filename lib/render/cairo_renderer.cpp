@@ -11,9 +11,10 @@
 #include <fmt/format.h>
 
 #include "render/cairo_image.h"
+#include "render/draw_figure.h"
 #include "render/file_output.h"
 #include "render/layout.h"
-#include "render/painter.h"
+#include "render/text.h"
 
 namespace zmpkit::render {
 
@@ -39,22 +40,6 @@ struct Rendered {
   std::string error;
 };
 
-// Lays out and paints `figure` on `cr`, whose user space is in points; empty, or cairo's complaint.
-std::string Draw(cairo_t* cr, const Figure& figure, const RenderOptions& options, double decimation_px_per_pt) {
-  // Unhinted metrics: text advances scale with the size, so PNG and PDF lay out identically.
-  cairo_font_options_t* font_options = cairo_font_options_create();
-  cairo_font_options_set_hint_metrics(font_options, CAIRO_HINT_METRICS_OFF);
-  cairo_font_options_set_hint_style(font_options, CAIRO_HINT_STYLE_NONE);
-  cairo_set_font_options(cr, font_options);
-  cairo_font_options_destroy(font_options);
-
-  const CairoTextMeasure measure(cr, options.font_family);
-  const FigureLayout layout = LayOutFigure(figure, options.font_size_pt, decimation_px_per_pt, measure);
-  PaintFigure(cr, figure, layout, options.font_family);
-  const cairo_status_t status = cairo_status(cr);
-  return status == CAIRO_STATUS_SUCCESS ? std::string() : cairo_status_to_string(status);
-}
-
 // Paints `figure` on a new ARGB32 surface at options.dpi (the caller destroys it), or returns
 // nullptr with the reason in `error`. The options are checked already.
 cairo_surface_t* PaintRaster(const Figure& figure, const RenderOptions& options, std::string& error) {
@@ -62,7 +47,7 @@ cairo_surface_t* PaintRaster(const Figure& figure, const RenderOptions& options,
                                                         Pixels(figure.height_mm, options.dpi));
   cairo_t* cr = cairo_create(surface);
   cairo_scale(cr, PixelsPerPoint(options.dpi), PixelsPerPoint(options.dpi));
-  error = Draw(cr, figure, options, PixelsPerPoint(options.dpi));
+  error = DrawFigure(cr, figure, options, PixelsPerPoint(options.dpi));
   cairo_destroy(cr);
   if (error.empty()) return surface;
   cairo_surface_destroy(surface);
@@ -111,7 +96,7 @@ Rendered DrawVector(const Figure& figure, ImageFormat format, const RenderOption
     cairo_svg_surface_set_document_unit(surface, CAIRO_SVG_UNIT_PT);
   }
   cairo_t* cr = cairo_create(surface);
-  out.error = Draw(cr, figure, options, PixelsPerPoint(kVectorDecimationDpi));
+  out.error = DrawFigure(cr, figure, options, PixelsPerPoint(kVectorDecimationDpi));
   cairo_destroy(cr);
   cairo_surface_finish(surface);
   const cairo_status_t status = cairo_surface_status(surface);

@@ -1,0 +1,18 @@
+#pragma once
+// Lays out and paints one Figure on a cairo context whose user space is in points (lib/render
+// only): what every output (PNG, PDF, SVG, a video frame) draws through.
+
+#include <string>
+
+#include <cairo.h>
+
+#include "zmpkit/render/cairo_renderer.h"
+#include "zmpkit/render/scene.h"
+
+namespace zmpkit::render {
+
+/// Paints `figure` on `cr`; `decimation_px_per_pt` is the resolution long series are thinned for.
+/// Returns empty, or cairo's complaint.
+std::string DrawFigure(cairo_t* cr, const Figure& figure, const RenderOptions& options, double decimation_px_per_pt);
+
+}  // namespace zmpkit::render
