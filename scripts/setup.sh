@@ -18,7 +18,7 @@ packages=(
   libcairo2-dev fonts-dejavu-core               # figures: 2-D vector graphics with real fonts (PNG, PDF, SVG)
   poppler-utils                                 # tests: pdffonts checks the figures' PDFs embed no Type 3 font
   libosmesa6-dev                                # the robot in 3D, rendered offscreen (OSMesa)
-  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev  # H.264 MP4 video (FFmpeg's libraries, libx264)
+  libavcodec-dev libavformat-dev libavutil-dev  # H.264 MP4 video (FFmpeg's libraries, libx264)
   libopencv-core-dev libopencv-imgproc-dev      # compositing video frames; PSNR/SSIM of golden images
   ffmpeg                                        # tests: ffprobe checks the videos' frame count and duration
   libgtest-dev libgmock-dev libbenchmark-dev    # tests and benchmarks

@@ -68,6 +68,7 @@ target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib
 
 # render: the video's frames (scenes at an instant), schedule, H.264 file (checked with ffprobe and
 # ffmpeg from Debian's ffmpeg package) and `zmpkit video`
-zmpkit_add_test(video_test SOURCES render/frame_scenes_test.cpp render/video_test.cpp LIBS zmpkit::render
-  fmt::fmt)
+zmpkit_add_test(video_test SOURCES render/frame_scenes_test.cpp render/video_test.cpp render/yuv_convert_test.cpp
+  LIBS zmpkit::render fmt::fmt)
+target_include_directories(video_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/render's private headers
 add_dependencies(video_test zmpkit_cli)

@@ -3,8 +3,8 @@
 # cairo (libcairo2-dev, with fontconfig) is the 2-D vector graphics library (DESIGN.md).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(cairo REQUIRED IMPORTED_TARGET GLOBAL cairo)  # GLOBAL: the render tests call cairo too
-# FFmpeg's libraries (libavcodec-dev, libavformat-dev, libavutil-dev, libswscale-dev): H.264 MP4 video.
-pkg_check_modules(ffmpeg REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+# FFmpeg's libraries (libavcodec-dev, libavformat-dev, libavutil-dev): H.264 MP4 video.
+pkg_check_modules(ffmpeg REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil)
 # OpenCV's core and imgproc (libopencv-core-dev, libopencv-imgproc-dev) composite video frames and
 # compare images in the tests. Debian ships OpenCV's CMake package only with the whole of
 # libopencv-dev, so the two libraries are found by hand (cmake/ZmpkitOpenCV.cmake).
@@ -44,7 +44,11 @@ target_sources(zmpkit_render PRIVATE
   video_robot.cpp
   h264_encoder.cpp
   encode_pipeline.cpp
+  yuv_convert.cpp
 )
+# The colour conversion runs on every pixel of every frame: GCC's -O2 cost model leaves its loops
+# scalar, its dynamic one vectorises them (2.5x faster, bench/RESULTS.md). This file only.
+set_source_files_properties(yuv_convert.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>")
 target_include_directories(zmpkit_render PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # render/... private headers
 find_package(Threads REQUIRED)
 target_link_libraries(zmpkit_render PUBLIC zmpkit::core PRIVATE Threads::Threads PkgConfig::cairo PkgConfig::ffmpeg zmpkit::opencv)

@@ -1,5 +1,7 @@
 #include "render/h264_encoder.h"
 
+#include "render/yuv_convert.h"
+
 #include <array>
 #include <cstdarg>
 #include <cstring>
@@ -11,7 +13,6 @@ extern "C" {
 #include <libavformat/avformat.h>
 #include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 }
 
 namespace zmpkit::render {
@@ -43,7 +44,6 @@ struct H264Encoder::Impl {
   AVFormatContext* format{nullptr};
   AVCodecContext* codec{nullptr};
   AVStream* stream{nullptr};
-  SwsContext* sws{nullptr};
   AVFrame* frame{nullptr};
   AVPacket* packet{nullptr};
   bool header_written{false};
@@ -54,7 +54,6 @@ struct H264Encoder::Impl {
     if (format != nullptr && format->pb != nullptr) avio_closep(&format->pb);
     avformat_free_context(format);
     avcodec_free_context(&codec);
-    sws_freeContext(sws);
     av_frame_free(&frame);
     av_packet_free(&packet);
   }
@@ -159,16 +158,6 @@ std::unique_ptr<H264Encoder> H264Encoder::Open(const std::filesystem::path& path
     error = fmt::format("cannot allocate a video frame: {}", AvError(status));
     return nullptr;
   }
-  impl->sws = sws_getContext(settings.width, settings.height, AV_PIX_FMT_RGB32, settings.width, settings.height,
-                             AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
-  if (impl->sws == nullptr) {
-    error = "cannot set up the RGB to YUV conversion";
-    return nullptr;
-  }
-  // BT.709 coefficients in and out, RGB full range to YUV limited range, as the stream is tagged.
-  const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
-  sws_setColorspaceDetails(impl->sws, bt709, /*srcRange=*/1, bt709, /*dstRange=*/0, 0, 1 << 16, 1 << 16);
-
   if (status = avio_open(&impl->format->pb, file.c_str(), AVIO_FLAG_WRITE); status < 0) {
     error = fmt::format("cannot open for writing: {}", AvError(status));
     return nullptr;
@@ -194,9 +183,9 @@ bool H264Encoder::AddFrame(const std::uint8_t* argb32, int stride_bytes, std::st
     error = fmt::format("cannot reuse the video frame: {}", AvError(status));
     return false;
   }
-  const std::uint8_t* source[1] = {argb32};
-  const int source_stride[1] = {stride_bytes};
-  sws_scale(impl_->sws, source, source_stride, 0, impl_->codec->height, impl_->frame->data, impl_->frame->linesize);
+  AVFrame* f = impl_->frame;
+  Argb32ToYuv420(argb32, stride_bytes, impl_->codec->width, impl_->codec->height,
+                 {f->data[0], f->data[1], f->data[2], f->linesize[0], f->linesize[1], f->linesize[2]});
   impl_->frame->pts = frames_;
   if (!impl_->Encode(impl_->frame, error)) return false;
   ++frames_;

@@ -23,7 +23,7 @@ struct H264Settings {
 std::string CheckH264Settings(const H264Settings& settings);
 
 /// One MP4 file being written. Frames go in as cairo's ARGB32 pixels (native-endian 0xAARRGGBB
-/// words, alpha ignored), are converted to YUV 4:2:0 (BT.709, limited range, tagged so) and encoded
+/// words, alpha ignored), are converted to YUV 4:2:0 (yuv_convert.h: BT.709, limited range, tagged so) and encoded
 /// with frame k at presentation time k / fps.
 class H264Encoder {
  public:

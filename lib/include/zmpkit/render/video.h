@@ -50,7 +50,7 @@ struct VideoOptions {
   double plot_span_s{10.0};      ///< the plots' window (the whole span when shorter) [s]
   std::string camera{"three-quarter"};  ///< the 3-D camera preset (scene3d.h)
   bool follow{true};             ///< the 3-D camera follows the CoM's ground projection
-  std::string preset{"veryfast"};  ///< libx264's speed/size trade-off
+  std::string preset{"ultrafast"};  ///< libx264's speed/size trade-off (ultrafast: 720p at 200+ frames/s)
   int crf{20};                   ///< libx264's constant rate factor (0 = lossless in YUV)
   int threads{0};                ///< encoder threads; 0 = libx264's choice
 };
