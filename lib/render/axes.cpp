@@ -88,4 +88,19 @@ DataRanges EqualAspect(DataRanges ranges, double width, double height) {
   return ranges;
 }
 
+DataRanges EqualAspectWithHeadroom(const DataRanges& ranges, double width, double height, double top_share) {
+  if (!(width > 0.0) || !(height > 0.0) || !(top_share >= 0.0 && top_share < 1.0)) {
+    return EqualAspect(ranges, width, height);
+  }
+  const double rest = (1.0 - top_share) * height;
+  const double units_per_pt = std::max(ranges.x.span() / width, ranges.y.span() / rest);
+  const double x_span = units_per_pt * width, y_span = units_per_pt * height;
+  const double x_centre = 0.5 * (ranges.x.lo + ranges.x.hi);
+  const double below = 0.5 * (units_per_pt * rest - ranges.y.span());  // free room under the data
+  DataRanges out;
+  out.x = {x_centre - 0.5 * x_span, x_centre + 0.5 * x_span};
+  out.y = {ranges.y.lo - below, ranges.y.lo - below + y_span};
+  return out;
+}
+
 }  // namespace zmpkit::render

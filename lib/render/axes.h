@@ -32,6 +32,12 @@ DataRanges ResolveRanges(const Panel& panel);
 /// as long on both axes in a plot of `width` x `height` (same units).
 DataRanges EqualAspect(DataRanges ranges, double width, double height);
 
+/// EqualAspect's ranges for a plot of `width` x `height` with the top `top_share` (0 <= share < 1) of
+/// the height kept free of `ranges.y` (room for a legend above the data): the scale is the larger of
+/// what `ranges.x` needs across the width and `ranges.y` needs in the rest of the height, x is centred
+/// on `ranges.x` and `ranges.y` is centred in the rest.
+DataRanges EqualAspectWithHeadroom(const DataRanges& ranges, double width, double height, double top_share);
+
 /// Data units to page points in one panel (y up in data, down on the page).
 struct DataToPage {
   Rect plot;

@@ -142,13 +142,28 @@ PanelLayout LayOutAxesAndContents(const Panel& panel, const Rect& plot, const Da
 
 PanelLayout LayOutPanel(const Panel& panel, const Rect& plot, const LayoutMetrics& m, double px_per_pt,
                         const TextMeasure& measure) {
-  DataRanges ranges = ResolveRanges(panel);
-  if (panel.equal_aspect) ranges = EqualAspect(ranges, plot.width, plot.height);
+  const DataRanges fitted = ResolveRanges(panel);
+  DataRanges ranges = panel.equal_aspect ? EqualAspect(fitted, plot.width, plot.height) : fitted;
   PanelLayout p = LayOutAxesAndContents(panel, plot, ranges, m, px_per_pt, measure);
 
+  const bool x_fitted = !(std::isfinite(panel.x_min) && std::isfinite(panel.x_max) && panel.x_min < panel.x_max);
   const bool y_fitted = !(std::isfinite(panel.y_min) && std::isfinite(panel.y_max) && panel.y_min < panel.y_max);
   if (p.legend_entries.empty()) return p;
-  if (y_fitted && !panel.equal_aspect) {
+  if (panel.equal_aspect && x_fitted && y_fitted) {
+    // A top view cannot stretch one axis: when no corner is free, keep a band above the data for
+    // the flattest legend, at the same scale when the equal-aspect slack allows, else a smaller one.
+    const DrawnMarks data = CollectMarks(panel, p.map, p.lines, {});
+    if (CountCovered(p.legend.box, data) > 0) {
+      const LegendMetrics lm = LegendMetrics::For(m.base_size);
+      const std::vector<double> widths = LegendWidths(p.legend_entries, lm, measure);
+      const double share = (FlattestLegend(plot, widths, lm, data).box.height + 2.0 * lm.inset) / plot.height;
+      if (share < kMaxHeadroom) {
+        ranges = EqualAspectWithHeadroom(fitted, plot.width, plot.height, share);
+        p = LayOutAxesAndContents(panel, plot, ranges, m, px_per_pt, measure);
+        p.legend = FlattestLegend(plot, widths, lm, CollectMarks(panel, p.map, p.lines, {}));
+      }
+    }
+  } else if (y_fitted && !panel.equal_aspect) {
     const Range extent = PageExtentOfData(panel, p);
     const DrawnMarks data = CollectMarks(panel, p.map, p.lines, {});
     if (extent.lo <= extent.hi && CountCovered(p.legend.box, data) > 0) {

@@ -76,7 +76,11 @@ inline constexpr double kPointsPerMm = 72.0 / 25.4;
 /// The legend goes where it covers least (PlaceLegend). When that still covers data and the
 /// panel's y range is fitted (not given, not equal-aspect), the range grows upwards just enough
 /// for the flattest legend (FlattestLegend) to sit above the data, if that costs less than half
-/// the plot, and that legend is used. Vertical-line labels are placed last, clear of the legend.
+/// the plot, and that legend is used. An equal-aspect panel with both ranges fitted cannot stretch
+/// one axis: it keeps a band of that height free above its data instead (EqualAspectWithHeadroom,
+/// the data drawn smaller only when the equal-aspect slack is too short), under the same limit.
+/// Filled polygons count as covered when the legend lies over their inside (CountCovered).
+/// Vertical-line labels are placed last, clear of the legend.
 FigureLayout LayOutFigure(const Figure& figure, double font_size_pt, double decimation_px_per_pt,
                           const TextMeasure& measure);
 

@@ -6,6 +6,23 @@
 #include <set>
 
 namespace zmpkit::render {
+namespace {
+
+// An overlap smaller than this [pt^2] is a shared border or rounding, not covering.
+constexpr double kMinCoveredArea = 0.25;
+
+// The area of a simple polygon (shoelace), either orientation.
+double Area(const std::vector<Point>& polygon) {
+  double twice = 0.0;
+  for (std::size_t k = 0; k < polygon.size(); ++k) {
+    const Point& a = polygon[k];
+    const Point& b = polygon[(k + 1) % polygon.size()];
+    twice += a.x * b.y - b.x * a.y;
+  }
+  return 0.5 * std::abs(twice);
+}
+
+}  // namespace
 
 std::vector<LegendEntry> LegendEntries(const Panel& panel) {
   std::vector<LegendEntry> entries;
@@ -54,6 +71,10 @@ DrawnMarks CollectMarks(const Panel& panel, const DataToPage& map, const std::ve
       if (finite(p)) vertices.push_back(p);
     }
     for (std::size_t k = 0; k < vertices.size(); ++k) add_segment(vertices[k], vertices[(k + 1) % vertices.size()]);
+    if (polygon.fill.a > 0.0 && vertices.size() >= 3) {
+      std::vector<Point> inside = ClipPolygon(vertices, plot);
+      if (!inside.empty()) marks.areas.push_back(std::move(inside));
+    }
   }
   for (const Marker& marker : panel.markers) {
     const Point p = map(marker.x, marker.y);
@@ -78,6 +99,9 @@ std::size_t CountCovered(const Rect& box, const DrawnMarks& marks) {
   }
   for (const Rect& text : marks.texts) {
     if (box.Overlaps(text)) covered += kTextWeight;
+  }
+  for (const std::vector<Point>& area : marks.areas) {
+    if (Area(ClipPolygon(area, box)) > kMinCoveredArea) covered += kAreaWeight;
   }
   return covered;
 }

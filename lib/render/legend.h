@@ -30,24 +30,28 @@ struct LegendEntry {
 std::vector<LegendEntry> LegendEntries(const Panel& panel);
 
 /// What the legend should keep clear of, in page points: drawn segments, points (markers, line
-/// samples) and text boxes.
+/// samples), text boxes and filled areas.
 struct DrawnMarks {
   std::vector<std::array<Point, 2>> segments;
   std::vector<Point> points;
   std::vector<Rect> texts;
+  std::vector<std::vector<Point>> areas;  ///< filled polygons (footprints): covering inside them counts too
 };
 
 /// What `panel` draws inside its plot, in page points: the pieces of its thinned lines
-/// (`thinned_lines`, one per line, NaN breaks) and polygon edges, its markers and vertical lines,
-/// and `text_boxes` (the vertical lines' labels).
+/// (`thinned_lines`, one per line, NaN breaks), polygon edges and the filled polygons' areas, its
+/// markers and vertical lines, and `text_boxes` (the vertical lines' labels).
 DrawnMarks CollectMarks(const Panel& panel, const DataToPage& map, const std::vector<std::vector<Point>>& thinned_lines,
                         const std::vector<Rect>& text_boxes);
 
 /// A covered text box counts as this many segments: covering a label hides more than a line piece.
 inline constexpr std::size_t kTextWeight = 5;
+/// So does a covered piece of a filled area: a box inside a footprint crosses none of its edges, yet
+/// hides it.
+inline constexpr std::size_t kAreaWeight = 5;
 
 /// How much of `marks` lies under `box`: segments crossing it, points inside it, texts overlapping it
-/// (weighted by kTextWeight).
+/// (weighted by kTextWeight), areas it overlaps by more than a border (weighted by kAreaWeight).
 std::size_t CountCovered(const Rect& box, const DrawnMarks& marks);
 
 /// The legend's proportions [pt], from the base font size.

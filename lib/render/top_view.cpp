@@ -20,6 +20,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kHistorySegments = 5;
 constexpr double kOldestAlpha = 0.2;
+constexpr double kLegendBandMm = 12.0;  // with the equal-aspect slack, room for a 4-row legend of 7 pt text
 
 struct Trace {
   std::string name;   // CSV stem
@@ -272,8 +273,10 @@ class TopViewBuilder {
     panel_.polygons.push_back(std::move(shape));
   }
 
-  // As tall as the drawing's extent asks, within 0.75 and 1.1 of the width (room for the labels,
-  // the legend and the notes included: a walk is long and narrow).
+  // As tall as the drawing's extent asks, within 0.75 and 1.1 of the width (room for the labels and
+  // the notes included: a walk is long and narrow), plus a band for the legend above the data: in a
+  // corner it would cover the footprints (the layout makes the band, LayOutFigure). The legend is
+  // set in points, so its band is a fixed height, not a share of the width.
   double HeightFor(double width_mm) const {
     double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
     auto extend = [&](double x, double y) {
@@ -290,7 +293,7 @@ class TopViewBuilder {
       for (const auto& v : polygon.vertices) extend(v[0], v[1]);
     }
     if (!(x1 > x0) || !(y1 >= y0)) return 0.75 * width_mm;
-    return width_mm * std::clamp((y1 - y0) / (x1 - x0) + 0.45, 0.75, 1.1);
+    return std::min(width_mm * std::clamp((y1 - y0) / (x1 - x0) + 0.45, 0.75, 1.1) + kLegendBandMm, 1.1 * width_mm);
   }
 
   const ZmpAnalysis& a_;
