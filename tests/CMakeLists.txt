@@ -65,3 +65,18 @@ add_dependencies(analyze_cli_test zmpkit_cli)
 zmpkit_add_test(render_test SOURCES render/ticks_test.cpp render/decimate_test.cpp render/cairo_renderer_test.cpp
   render/figures_test.cpp render/legend_layout_test.cpp LIBS zmpkit::render PkgConfig::cairo ${CMAKE_DL_LIBS})
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/render's private headers
+
+# render: golden images of the figure set (tests/data/golden, ZMPKIT_UPDATE_GOLDENS=1 to regenerate),
+# compared by PSNR and SSIM through OpenCV. Debian's libopencv-core-dev and libopencv-imgproc-dev
+# alone ship no OpenCV CMake config, so the headers and the two libraries are found directly.
+find_path(ZMPKIT_OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+find_library(ZMPKIT_OPENCV_CORE_LIBRARY opencv_core REQUIRED)
+find_library(ZMPKIT_OPENCV_IMGPROC_LIBRARY opencv_imgproc REQUIRED)
+zmpkit_add_test(golden_test SOURCES render/golden_test.cpp render/image_compare.cpp
+  LIBS zmpkit::render PkgConfig::cairo fmt::fmt ${ZMPKIT_OPENCV_IMGPROC_LIBRARY} ${ZMPKIT_OPENCV_CORE_LIBRARY}
+       ${CMAKE_DL_LIBS})
+target_include_directories(golden_test PRIVATE ${PROJECT_SOURCE_DIR}/lib ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(golden_test SYSTEM PRIVATE ${ZMPKIT_OPENCV_INCLUDE_DIR})
+# A failing comparison leaves the rendering and the difference picture here.
+target_compile_definitions(golden_test PRIVATE ZMPKIT_GOLDEN_FAILURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden_failures")
+
