@@ -2,10 +2,12 @@
 // and 7 and the top view, stability margin, foot forces and ZMP error, each as PNG, PDF and SVG with
 // the numbers behind it as CSV. The analysis settings are the same options as `zmpkit analyze`.
 
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <fmt/format.h>
@@ -29,10 +31,14 @@ struct FiguresCommand {
 };
 
 bool WriteText(const std::filesystem::path& path, const std::string& text, CollectingSink& sink) {
+  errno = 0;
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << text;
   out.flush();
-  if (!out) sink.Error(path.string(), 0, 0, "cannot write the file");
+  if (!out) {
+    const std::string why = errno != 0 ? std::error_code(errno, std::generic_category()).message() : "write failed";
+    sink.Error(path.string(), 0, 0, "cannot write csv: " + why);
+  }
   return static_cast<bool>(out);
 }
 
@@ -64,6 +70,12 @@ int RunFigures(const FiguresCommand& c) {
 
   const render::FigureSet set = render::BuildFigureSet(*analysis, set_options);
   for (const std::string& reason : set.skipped) fmt::print(stderr, "{}: note: skipped {}\n", c.analysis.path, reason);
+  if (set.figures.empty()) {
+    // Nothing at all to draw is not a success: a window outside the trial is the command line's
+    // fault, anything else (every figure without data) the trial's.
+    fmt::print(stderr, "zmpkit figures: error: nothing to draw (every figure was skipped, see the notes above)\n");
+    return c.window.empty() ? kBadInput : kUsage;
+  }
   std::error_code error;
   std::filesystem::create_directories(c.out, error);
   if (error) {
@@ -72,22 +84,28 @@ int RunFigures(const FiguresCommand& c) {
   }
   render::RenderOptions render_options;
   render_options.dpi = c.dpi;
+  // Stop at the first file that cannot be written: the rest would go to the same place and fail
+  // the same way, and one clear error reads better than forty.
   CollectingSink sink;
-  bool ok = true;
+  const auto stop = [&](const std::filesystem::path& file) {
+    PrintDiagnostics(sink);
+    fmt::print(stderr, "zmpkit figures: error: stopped at {}; the files written before it are kept\n", file.string());
+    return kOutputFailed;
+  };
   for (const render::FigureWithData& figure : set.figures) {
     const std::filesystem::path stem = std::filesystem::path(c.out) / figure.figure.name;
     for (render::ImageFormat format : formats) {
       std::filesystem::path file = stem;
       file += "." + std::string(render::Extension(format));
-      ok = render::RenderFigure(figure.figure, format, file, render_options, sink) && ok;
+      if (!render::RenderFigure(figure.figure, format, file, render_options, sink)) return stop(file);
     }
     std::filesystem::path csv = stem;
     csv += ".csv";
-    ok = WriteText(csv, render::FigureCsv(figure), sink) && ok;
+    if (!WriteText(csv, render::FigureCsv(figure), sink)) return stop(csv);
     fmt::print("{}\n", stem.string());
   }
   PrintDiagnostics(sink);
-  return ok ? kSuccess : kOutputFailed;
+  return kSuccess;
 }
 
 }  // namespace

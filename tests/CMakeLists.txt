@@ -80,3 +80,6 @@ target_include_directories(golden_test SYSTEM PRIVATE ${ZMPKIT_OPENCV_INCLUDE_DI
 # A failing comparison leaves the rendering and the difference picture here.
 target_compile_definitions(golden_test PRIVATE ZMPKIT_GOLDEN_FAILURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden_failures")
 
+# cli: `zmpkit figures` end to end, bad input included
+zmpkit_add_test(figures_cli_test SOURCES cli/figures_cli_test.cpp)
+add_dependencies(figures_cli_test zmpkit_cli)
