@@ -15,3 +15,11 @@ target_link_libraries(import_bench PRIVATE zmpkit::core benchmark::benchmark fmt
 add_executable(analysis_bench analysis_bench.cpp)
 target_link_libraries(analysis_bench PRIVATE zmpkit::core benchmark::benchmark)
 target_compile_definitions(analysis_bench PRIVATE ZMPKIT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+# Figures: the whole figure set built and rendered in memory to PNG, PDF and SVG (issue #6), for the
+# walk4-stabilized sample and a 60 s, 1 kHz SampleRobot trial.
+add_executable(figures_bench figures_bench.cpp walking_trial.cpp)
+target_link_libraries(figures_bench PRIVATE zmpkit::core zmpkit::render benchmark::benchmark)
+target_compile_definitions(figures_bench PRIVATE
+  ZMPKIT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  ZMPKIT_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
