@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <limits>
+#include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -28,21 +29,13 @@ cv::Mat Rgb(const render::Image& image) {
   return rgb;
 }
 
-}  // namespace
-
-double PsnrCv(const render::Image& a, const render::Image& b) {
-  if (!SameSize(a, b)) return kNaN;
-  if (a.rgba.empty()) return std::numeric_limits<double>::infinity();
-  return cv::PSNR(Rgb(a), Rgb(b), 255.0);
-}
-
-double Ssim(const render::Image& a, const render::Image& b) {
-  if (!SameSize(a, b) || a.width < kWindow || a.height < kWindow) return kNaN;
+// The mean of the SSIM map of two 8-bit single-channel planes.
+double SsimOfPlane(const cv::Mat& plane_a, const cv::Mat& plane_b) {
   const double c1 = (0.01 * 255.0) * (0.01 * 255.0);
   const double c2 = (0.03 * 255.0) * (0.03 * 255.0);
   cv::Mat x, y;
-  Rgb(a).convertTo(x, CV_64F);
-  Rgb(b).convertTo(y, CV_64F);
+  plane_a.convertTo(x, CV_64F);
+  plane_b.convertTo(y, CV_64F);
   const auto blur = [](const cv::Mat& m) {
     cv::Mat out;
     cv::GaussianBlur(m, out, cv::Size(kWindow, kWindow), kSigma, kSigma, cv::BORDER_REFLECT_101);
@@ -53,12 +46,30 @@ double Ssim(const render::Image& a, const render::Image& b) {
   const cv::Mat var_x = blur(x.mul(x)) - mu_xx;
   const cv::Mat var_y = blur(y.mul(y)) - mu_yy;
   const cv::Mat cov_xy = blur(x.mul(y)) - mu_xy;
-  cv::Mat numerator = (2.0 * mu_xy + c1).mul(2.0 * cov_xy + c2);
-  cv::Mat denominator = (mu_xx + mu_yy + c1).mul(var_x + var_y + c2);
+  const cv::Mat numerator = (2.0 * mu_xy + c1).mul(2.0 * cov_xy + c2);
+  const cv::Mat denominator = (mu_xx + mu_yy + c1).mul(var_x + var_y + c2);
   cv::Mat map;
   cv::divide(numerator, denominator, map);
-  const cv::Scalar per_channel = cv::mean(map);
-  return (per_channel[0] + per_channel[1] + per_channel[2]) / 3.0;
+  return cv::mean(map)[0];
+}
+
+}  // namespace
+
+double PsnrCv(const render::Image& a, const render::Image& b) {
+  if (!SameSize(a, b)) return kNaN;
+  if (a.rgba.empty()) return std::numeric_limits<double>::infinity();
+  return cv::PSNR(Rgb(a), Rgb(b), 255.0);
+}
+
+double Ssim(const render::Image& a, const render::Image& b) {
+  if (!SameSize(a, b) || a.width < kWindow || a.height < kWindow) return kNaN;
+  // Channel by channel (OpenCV's matrix expressions on several channels at once are deprecated).
+  std::vector<cv::Mat> xs, ys;
+  cv::split(Rgb(a), xs);
+  cv::split(Rgb(b), ys);
+  double sum = 0.0;
+  for (std::size_t c = 0; c < 3; ++c) sum += SsimOfPlane(xs[c], ys[c]);
+  return sum / 3.0;
 }
 
 render::Image DifferenceImage(const render::Image& expected, const render::Image& actual) {
