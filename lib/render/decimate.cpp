@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "zmpkit/core/assert.h"
 
@@ -31,6 +32,15 @@ void Flush(const Column& column, std::vector<std::size_t>& kept) {
   for (const std::size_t i : order) {
     if (kept.empty() || kept.back() != i) kept.push_back(i);
   }
+}
+
+// The distance from `p` to the segment a-b [px].
+double SegmentDistance(double px, double py, double ax, double ay, double bx, double by) {
+  const double dx = bx - ax, dy = by - ay;
+  const double length_squared = dx * dx + dy * dy;
+  const double along = length_squared > 0.0 ? ((px - ax) * dx + (py - ay) * dy) / length_squared : 0.0;
+  const double t = std::clamp(along, 0.0, 1.0);
+  return std::hypot(px - (ax + t * dx), py - (ay + t * dy));
 }
 
 }  // namespace
@@ -103,6 +113,56 @@ std::vector<std::size_t> KeepSpacedSamples(std::span<const double> x_px, std::sp
   return kept;
 }
 
+std::vector<std::size_t> SimplifyRuns(std::span<const double> x_px, std::span<const double> y_px,
+                                      std::span<const std::size_t> candidates, double tolerance_px) {
+  ZMPKIT_DEMAND(x_px.size() == y_px.size());
+  std::vector<std::size_t> kept;
+  kept.reserve(candidates.size());
+  std::vector<char> keep;
+  std::vector<std::pair<std::size_t, std::size_t>> pending;  // spans [lo, hi] of the run still to check
+  // Candidates [begin, end) are one unbroken run.
+  const auto simplify = [&](std::size_t begin, std::size_t end) {
+    if (begin >= end) return;
+    const std::span<const std::size_t> run = candidates.subspan(begin, end - begin);
+    keep.assign(run.size(), 0);
+    keep.front() = keep.back() = 1;
+    pending.assign(1, {0, run.size() - 1});
+    while (!pending.empty()) {
+      const auto [lo, hi] = pending.back();
+      pending.pop_back();
+      if (hi <= lo + 1) continue;
+      const std::size_t a = run[lo], b = run[hi];
+      double farthest = -1.0;
+      std::size_t at = lo;
+      for (std::size_t k = lo + 1; k < hi; ++k) {
+        const std::size_t i = run[k];
+        const double d = SegmentDistance(x_px[i], y_px[i], x_px[a], y_px[a], x_px[b], y_px[b]);
+        if (d > farthest) {
+          farthest = d;
+          at = k;
+        }
+      }
+      if (farthest > tolerance_px) {
+        keep[at] = 1;
+        pending.push_back({lo, at});
+        pending.push_back({at, hi});
+      }
+    }
+    for (std::size_t k = 0; k < run.size(); ++k) {
+      if (keep[k]) kept.push_back(run[k]);
+    }
+  };
+  std::size_t begin = 0;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if (Defined(x_px, y_px, candidates[k])) continue;
+    simplify(begin, k);
+    kept.push_back(candidates[k]);
+    begin = k + 1;
+  }
+  simplify(begin, candidates.size());
+  return kept;
+}
+
 std::vector<std::size_t> SelectSamplesToDraw(std::span<const double> x_px, std::span<const double> y_px,
                                              double width_px) {
   ZMPKIT_DEMAND(x_px.size() == y_px.size());
@@ -119,7 +179,8 @@ std::vector<std::size_t> SelectSamplesToDraw(std::span<const double> x_px, std::
     return all;
   }
   if (IsNonDecreasing(x_px)) return KeepColumnExtremes(x_px, y_px, width_px);
-  return KeepSpacedSamples(x_px, y_px, kMinTraceStepPx);
+  const std::vector<std::size_t> spaced = KeepSpacedSamples(x_px, y_px, kMinTraceStepPx);
+  return SimplifyRuns(x_px, y_px, spaced, kTraceTolerancePx);
 }
 
 std::vector<Point> ThinLine(const LineSeries& line, const DataToPage& map, double px_per_pt) {

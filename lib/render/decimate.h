@@ -17,6 +17,8 @@ namespace zmpkit::render {
 
 /// How close two kept points of a non-monotonic trace may be [px].
 inline constexpr double kMinTraceStepPx = 0.25;
+/// How far a sample of a non-monotonic trace left out by SimplifyRuns may lie from the line drawn [px].
+inline constexpr double kTraceTolerancePx = 0.25;
 
 /// True when the finite x values never decrease (NaN samples are skipped).
 bool IsNonDecreasing(std::span<const double> x);
@@ -32,9 +34,20 @@ std::vector<std::size_t> KeepColumnExtremes(std::span<const double> x_px, std::s
 std::vector<std::size_t> KeepSpacedSamples(std::span<const double> x_px, std::span<const double> y_px,
                                            double min_distance_px);
 
+/// Of `candidates` (ascending sample indices, where a sample with x or y NaN is a break, as
+/// KeepSpacedSamples gives them), the ones each unbroken run needs so that every candidate left out
+/// lies within `tolerance_px` of the polyline through those kept (Douglas-Peucker: the sample farthest
+/// from the chord is kept and both halves are done again). The ends of every run and every break are
+/// kept; so is a spike, which lies far from any chord. The indices ascend.
+std::vector<std::size_t> SimplifyRuns(std::span<const double> x_px, std::span<const double> y_px,
+                                      std::span<const std::size_t> candidates, double tolerance_px);
+
 /// The samples to draw of a polyline given in device pixels, x measured from the panel's left edge
 /// and `width_px` the panel's width. All of them when there are at most 2 × width_px; else
-/// KeepColumnExtremes when x never decreases, KeepSpacedSamples with kMinTraceStepPx when it does.
+/// KeepColumnExtremes when x never decreases, and when it does KeepSpacedSamples with
+/// kMinTraceStepPx simplified by SimplifyRuns within kTraceTolerancePx (so every sample lies within
+/// kMinTraceStepPx + kTraceTolerancePx of the line drawn: a long x-y trace, like a top view's, costs
+/// points where it bends, not where it runs straight).
 ///
 /// The indices ascend. A sample where x or y is NaN breaks the line; the first of each run of
 /// them is kept (as the break) unless nothing was kept before it.

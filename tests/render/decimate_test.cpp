@@ -1,4 +1,5 @@
-// Thinning long series for drawing: per-column extremes for time series, spacing for traces.
+// Thinning long series for drawing: per-column extremes for time series, spacing and then
+// simplification within a quarter pixel for traces.
 
 #include "render/decimate.h"
 
@@ -146,7 +147,7 @@ TEST(KeepSpacedSamplesTest, TraceKeepsQuarterPixelSpacing) {
     x.push_back(200.0 + 100.0 * std::cos(angle));
     y.push_back(150.0 + 100.0 * std::sin(angle));
   }
-  const std::vector<std::size_t> kept = SelectSamplesToDraw(x, y, 400.0);  // not monotonic
+  const std::vector<std::size_t> kept = KeepSpacedSamples(x, y, kMinTraceStepPx);
   ASSERT_GE(kept.size(), 2u);
   EXPECT_EQ(kept.front(), 0u);
   EXPECT_EQ(kept.back(), static_cast<std::size_t>(n - 1));
@@ -175,6 +176,87 @@ TEST(KeepSpacedSamplesTest, KeepsEachRunsEnds) {
   const std::vector<double> x{0.0, 0.01, 0.02, kNaN, 5.0, 5.01, 5.02, 5.03};
   const std::vector<double> y{0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0};
   EXPECT_EQ(KeepSpacedSamples(x, y, 0.25), (std::vector<std::size_t>{0, 2, 3, 4, 7}));
+}
+
+// ---------------------------------------------------------------------------------------------
+// SimplifyRuns: x-y traces drawn with the points their bends need
+
+std::vector<std::size_t> AllIndices(std::size_t n) {
+  std::vector<std::size_t> all(n);
+  for (std::size_t i = 0; i < n; ++i) all[i] = i;
+  return all;
+}
+
+double DistanceToSegment(double px, double py, double ax, double ay, double bx, double by) {
+  const double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy;
+  const double t = l2 > 0.0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / l2, 0.0, 1.0) : 0.0;
+  return std::hypot(px - ax - t * dx, py - ay - t * dy);
+}
+
+// The largest distance of a sample in (kept[j], kept[j+1]) from the segment between them.
+double WorstLeftOut(const std::vector<double>& x, const std::vector<double>& y, const std::vector<std::size_t>& kept) {
+  double worst = 0.0;
+  for (std::size_t j = 0; j + 1 < kept.size(); ++j) {
+    const std::size_t a = kept[j], b = kept[j + 1];
+    for (std::size_t i = a + 1; i < b; ++i) {
+      worst = std::max(worst, DistanceToSegment(x[i], y[i], x[a], y[a], x[b], y[b]));
+    }
+  }
+  return worst;
+}
+
+TEST(SimplifyRunsTest, AStraightRunKeepsItsEndsAndACornerIsKept) {
+  std::vector<double> x, y;
+  for (int i = 0; i <= 1000; ++i) {  // along x to 100 px, then up to 100 px: an L
+    x.push_back(std::min(i, 500) * 0.2);
+    y.push_back(std::max(i - 500, 0) * 0.2);
+  }
+  EXPECT_EQ(SimplifyRuns(x, y, AllIndices(x.size()), 0.25), (std::vector<std::size_t>{0, 500, 1000}));
+  EXPECT_TRUE(SimplifyRuns(x, y, std::vector<std::size_t>{}, 0.25).empty());
+  EXPECT_EQ(SimplifyRuns(x, y, std::vector<std::size_t>{7}, 0.25), std::vector<std::size_t>{7});
+}
+
+TEST(SimplifyRunsTest, EverySampleLeftOutIsWithinTheToleranceAndASpikeIsKept) {
+  // A random walk (a noisy ZMP trace) with one sample thrown 40 px off.
+  std::mt19937 rng(7);
+  std::normal_distribution<double> step(0.0, 0.3);
+  std::vector<double> x{100.0}, y{100.0};
+  for (int i = 1; i < 20'000; ++i) {
+    x.push_back(x.back() + 0.05 + step(rng));
+    y.push_back(y.back() + step(rng));
+  }
+  y[12'345] += 40.0;
+  const std::vector<std::size_t> kept = SimplifyRuns(x, y, AllIndices(x.size()), 0.25);
+  EXPECT_LE(WorstLeftOut(x, y, kept), 0.25);
+  EXPECT_TRUE(Contains(kept, 12'345));
+  EXPECT_EQ(kept.front(), 0u);
+  EXPECT_EQ(kept.back(), x.size() - 1);
+  EXPECT_TRUE(std::is_sorted(kept.begin(), kept.end()));
+  EXPECT_LT(kept.size(), x.size());
+}
+
+TEST(SimplifyRunsTest, BreaksAreKeptAndEachRunIsDoneApart) {
+  const std::vector<double> x{0.0, 1.0, 2.0, 3.0, kNaN, 10.0, 11.0, 12.0};
+  const std::vector<double> y{0.0, 0.0, 0.0, 0.0, 0.0, 5.0, 5.0, 5.0};
+  EXPECT_EQ(SimplifyRuns(x, y, AllIndices(x.size()), 0.25), (std::vector<std::size_t>{0, 3, 4, 5, 7}));
+}
+
+TEST(SelectSamplesTest, ATraceIsDrawnWithThePointsItsBendsNeed) {
+  // The circle of KeepSpacedSamplesTest: 2513 samples a quarter pixel apart, but a 100 px circle
+  // is drawn within 0.25 px by chords of about sqrt(8 r 0.25) = 14 px.
+  std::vector<double> x, y;
+  const int n = 100'000;
+  for (int i = 0; i < n; ++i) {
+    const double angle = 2.0 * std::numbers::pi * i / n;
+    x.push_back(200.0 + 100.0 * std::cos(angle));
+    y.push_back(150.0 + 100.0 * std::sin(angle));
+  }
+  const std::vector<std::size_t> kept = SelectSamplesToDraw(x, y, 400.0);  // not monotonic
+  EXPECT_LT(kept.size(), 100u);
+  EXPECT_GT(kept.size(), 30u);
+  EXPECT_LE(WorstLeftOut(x, y, kept), kMinTraceStepPx + kTraceTolerancePx);
+  EXPECT_EQ(kept.front(), 0u);
+  EXPECT_EQ(kept.back(), static_cast<std::size_t>(n - 1));
 }
 
 TEST(ThinLineTest, MapsToPagePointsWithBreaks) {
