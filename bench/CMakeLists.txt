@@ -20,3 +20,11 @@ target_compile_definitions(analysis_bench PRIVATE ZMPKIT_SHARED_DATA_DIR="${PROJ
 add_executable(video_bench video_bench.cpp)
 target_link_libraries(video_bench PRIVATE zmpkit::core zmpkit::render benchmark::benchmark)
 target_compile_definitions(video_bench PRIVATE ZMPKIT_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+
+# Figures: the whole figure set built and rendered in memory to PNG, PDF and SVG (issue #6), for the
+# walk4-stabilized sample and a 60 s, 1 kHz SampleRobot trial.
+add_executable(figures_bench figures_bench.cpp walking_trial.cpp)
+target_link_libraries(figures_bench PRIVATE zmpkit::core zmpkit::render benchmark::benchmark)
+target_compile_definitions(figures_bench PRIVATE
+  ZMPKIT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  ZMPKIT_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

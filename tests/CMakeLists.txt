@@ -63,7 +63,7 @@ add_dependencies(analyze_cli_test zmpkit_cli)
 
 # render: ticks, decimation, the cairo renderer (layout, formats, determinism, fonts), the figure set
 zmpkit_add_test(render_test SOURCES render/ticks_test.cpp render/decimate_test.cpp render/cairo_renderer_test.cpp
-  render/figures_test.cpp LIBS zmpkit::render PkgConfig::cairo ${CMAKE_DL_LIBS})
+  render/figures_test.cpp render/legend_layout_test.cpp LIBS zmpkit::render PkgConfig::cairo ${CMAKE_DL_LIBS})
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/render's private headers
 
 # render: the video's frames (scenes at an instant), schedule, H.264 file (checked with ffprobe and
@@ -72,3 +72,15 @@ zmpkit_add_test(video_test SOURCES render/frame_scenes_test.cpp render/video_tes
   LIBS zmpkit::render fmt::fmt)
 target_include_directories(video_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/render's private headers
 add_dependencies(video_test zmpkit_cli)
+
+# render: golden images of the figure set (tests/data/golden, ZMPKIT_UPDATE_GOLDENS=1 to regenerate),
+# compared by PSNR and SSIM through OpenCV (zmpkit::opencv, cmake/ZmpkitOpenCV.cmake).
+zmpkit_add_test(golden_test SOURCES render/golden_test.cpp render/image_compare.cpp
+  LIBS zmpkit::render PkgConfig::cairo fmt::fmt zmpkit::opencv ${CMAKE_DL_LIBS})
+target_include_directories(golden_test PRIVATE ${PROJECT_SOURCE_DIR}/lib ${CMAKE_CURRENT_SOURCE_DIR})
+# A failing comparison leaves the rendering and the difference picture here.
+target_compile_definitions(golden_test PRIVATE ZMPKIT_GOLDEN_FAILURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden_failures")
+
+# cli: `zmpkit figures` end to end, bad input included
+zmpkit_add_test(figures_cli_test SOURCES cli/figures_cli_test.cpp)
+add_dependencies(figures_cli_test zmpkit_cli)
