@@ -15,3 +15,9 @@ target_link_libraries(import_bench PRIVATE zmpkit::core benchmark::benchmark fmt
 add_executable(analysis_bench analysis_bench.cpp)
 target_link_libraries(analysis_bench PRIVATE zmpkit::core benchmark::benchmark)
 target_compile_definitions(analysis_bench PRIVATE ZMPKIT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+# 3-D: OffscreenRenderer3D::Render of the sample robot at 640x360, 640x720, 1280x720 (issue #6).
+# `render3d_bench --png=DIR` writes the frames it draws instead of timing them.
+add_executable(render3d_bench render3d_bench.cpp)
+target_link_libraries(render3d_bench PRIVATE zmpkit::render benchmark::benchmark)
+target_compile_definitions(render3d_bench PRIVATE ZMPKIT_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

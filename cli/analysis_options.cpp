@@ -51,6 +51,12 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisCommandLine& c) {
 }
 
 std::optional<ZmpAnalysis> ImportAndAnalyze(const AnalysisCommandLine& line, std::string_view verb, int& exit_code) {
+  std::optional<Trial> trial;
+  return ImportAndAnalyze(line, verb, exit_code, trial);
+}
+
+std::optional<ZmpAnalysis> ImportAndAnalyze(const AnalysisCommandLine& line, std::string_view verb, int& exit_code,
+                                            std::optional<Trial>& trial) {
   std::optional<ImportedTrial> imported = ImportForCli(line.path, line.format, line.model);
   if (!imported) {
     exit_code = kBadInput;
@@ -71,6 +77,7 @@ std::optional<ZmpAnalysis> ImportAndAnalyze(const AnalysisCommandLine& line, std
   std::optional<ZmpAnalysis> analysis = Analyze(imported->trial, options, sink, line.path);
   PrintDiagnostics(sink);
   if (!analysis) exit_code = kBadInput;
+  else trial = std::move(imported->trial);
   return analysis;
 }
 

@@ -27,5 +27,8 @@ void AddAnalysisOptions(CLI::App* command, AnalysisCommandLine& line);
 /// Imports and analyses the trial, printing diagnostics. nullopt with `exit_code` set (2 for a
 /// setting wrong for the trial's rate, 3 for an input that cannot be read or analysed).
 std::optional<ZmpAnalysis> ImportAndAnalyze(const AnalysisCommandLine& line, std::string_view verb, int& exit_code);
+/// The same, keeping the imported trial in `trial` (the 3-D figure draws its model and poses).
+std::optional<ZmpAnalysis> ImportAndAnalyze(const AnalysisCommandLine& line, std::string_view verb, int& exit_code,
+                                            std::optional<Trial>& trial);
 
 }  // namespace zmpkit::cli

@@ -1,8 +1,9 @@
-// `zmpkit figures TRIAL --out DIR`: the figure set of one trial (lib/render): the paper's Fig.3, 4, 6
-// and 7 and the top view, stability margin, foot forces and ZMP error, each as PNG, PDF and SVG with
+// `zmpkit figures TRIAL --out DIR`: the figure set of one trial (lib/render): the paper's Fig.1 (the
+// robot in 3-D), Fig.3, 4, 6 and 7 and the top view, stability margin, foot forces and ZMP error, each as PNG, PDF and SVG with
 // the numbers behind it as CSV. The analysis settings are the same options as `zmpkit analyze`.
 
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -15,6 +16,7 @@
 #include "verbs.h"
 #include "zmpkit/render/cairo_renderer.h"
 #include "zmpkit/render/figures.h"
+#include "zmpkit/render/robot_figure.h"
 
 namespace zmpkit::cli {
 namespace {
@@ -26,6 +28,8 @@ struct FiguresCommand {
   double dpi{300.0};
   std::string column{"single"};
   std::vector<double> window;
+  double fig1_time{std::numeric_limits<double>::quiet_NaN()};
+  std::string fig1_camera{"three-quarter"};
 };
 
 bool WriteText(const std::filesystem::path& path, const std::string& text, CollectingSink& sink) {
@@ -34,6 +38,46 @@ bool WriteText(const std::filesystem::path& path, const std::string& text, Colle
   out.flush();
   if (!out) sink.Error(path.string(), 0, 0, "cannot write the file");
   return static_cast<bool>(out);
+}
+
+// Fig.1 (robot_figure.h), its 3-D image drawn for each format at that format's resolution, and its
+// CSV; a trial it cannot be drawn for is skipped with a note, as the set's figures are.
+bool WriteFig1(const FiguresCommand& c, const Trial& trial, const ZmpAnalysis& analysis,
+               const std::vector<render::ImageFormat>& formats, const render::RenderOptions& render_options,
+               CollectingSink& sink) {
+  CollectingSink notes;
+  const std::optional<render::RobotSceneBuilder> builder =
+      render::RobotSceneBuilder::Create(trial, analysis, notes, c.analysis.path);
+  PrintDiagnostics(notes);
+  render::RobotFigureOptions options;
+  options.t = c.fig1_time;
+  options.preset = render::CameraPresetFromString(c.fig1_camera).value_or(render::CameraPreset::kThreeQuarter);
+  options.column = c.column == "double" ? render::FigureSetOptions::Column::kDouble
+                                        : render::FigureSetOptions::Column::kSingle;
+  const std::filesystem::path stem = std::filesystem::path(c.out) / render::kFig1Name;
+  std::optional<render::FigureWithData> figure;
+  double figure_dpi = 0.0;  // the resolution `figure`'s image was drawn at
+  bool ok = true;
+  for (render::ImageFormat format : formats) {
+    const double dpi = render::RobotFigureImageDpi(format, render_options);
+    if (!figure || dpi != figure_dpi) {
+      std::string reason = "the 3-D scene cannot be made (see above)";
+      if (builder) figure = render::BuildRobotModelFigure(*builder, analysis, options, render_options, dpi, reason);
+      if (!figure) {
+        fmt::print(stderr, "{}: note: skipped {}: {}\n", c.analysis.path, render::kFig1Name, reason);
+        return true;
+      }
+      figure_dpi = dpi;
+    }
+    std::filesystem::path file = stem;
+    file += "." + std::string(render::Extension(format));
+    ok = render::RenderFigure(figure->figure, format, file, render_options, sink) && ok;
+  }
+  std::filesystem::path csv = stem;
+  csv += ".csv";
+  if (figure) ok = WriteText(csv, render::FigureCsv(*figure), sink) && ok;
+  fmt::print("{}\n", stem.string());
+  return ok;
 }
 
 int RunFigures(const FiguresCommand& c) {
@@ -59,7 +103,8 @@ int RunFigures(const FiguresCommand& c) {
     set_options.t_end = c.window[1];
   }
   int exit_code = kSuccess;
-  std::optional<ZmpAnalysis> analysis = ImportAndAnalyze(c.analysis, "figures", exit_code);
+  std::optional<Trial> trial;
+  std::optional<ZmpAnalysis> analysis = ImportAndAnalyze(c.analysis, "figures", exit_code, trial);
   if (!analysis) return exit_code;
 
   const render::FigureSet set = render::BuildFigureSet(*analysis, set_options);
@@ -73,7 +118,7 @@ int RunFigures(const FiguresCommand& c) {
   render::RenderOptions render_options;
   render_options.dpi = c.dpi;
   CollectingSink sink;
-  bool ok = true;
+  bool ok = WriteFig1(c, *trial, *analysis, formats, render_options, sink);
   for (const render::FigureWithData& figure : set.figures) {
     const std::filesystem::path stem = std::filesystem::path(c.out) / figure.figure.name;
     for (render::ImageFormat format : formats) {
@@ -103,6 +148,10 @@ void RegisterFiguresVerb(CLI::App& app, VerbRunner& runner) {
       ->check(CLI::IsMember({"single", "double"}))
       ->capture_default_str();
   cmd->add_option("--window", c->window, "Only the time span T0 T1 [s]")->expected(2);
+  cmd->add_option("--fig1-time", c->fig1_time, "Fig.1: the instant shown [s] (default: the first valid sample)");
+  cmd->add_option("--fig1-camera", c->fig1_camera, "Fig.1: the camera preset")
+      ->check(CLI::IsMember({"front", "side", "three-quarter", "top"}))
+      ->capture_default_str();
   cmd->callback([c, &runner] { runner = [c] { return RunFigures(*c); }; });
 }
 

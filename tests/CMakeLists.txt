@@ -65,3 +65,8 @@ add_dependencies(analyze_cli_test zmpkit_cli)
 zmpkit_add_test(render_test SOURCES render/ticks_test.cpp render/decimate_test.cpp render/cairo_renderer_test.cpp
   render/figures_test.cpp LIBS zmpkit::render PkgConfig::cairo ${CMAKE_DL_LIBS})
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/render's private headers
+# render, 3-D: tessellation, camera, the scenes of a trial, the OSMesa renderer against closed
+# forms, Fig.1 in every format
+zmpkit_add_test(render3d_test SOURCES render/scene3d_test.cpp render/offscreen_renderer_test.cpp
+  render/robot_figure_test.cpp LIBS zmpkit::render)
+target_include_directories(render3d_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/render's private headers

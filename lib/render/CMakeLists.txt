@@ -1,8 +1,11 @@
 # zmpkit::render: what to draw (scene.h, the figure set) and the cairo renderer that draws it to
-# PNG, PDF and SVG with real fonts. Depends on zmpkit::core; never prints, exits or opens a window.
+# PNG, PDF and SVG with real fonts, and the 3-D scene with its OSMesa renderer. Depends on zmpkit::core;
+# never prints, exits or opens a window.
 # cairo (libcairo2-dev, with fontconfig) is the 2-D vector graphics library (DESIGN.md).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(cairo REQUIRED IMPORTED_TARGET GLOBAL cairo)  # GLOBAL: the render tests call cairo too
+# OSMesa (libosmesa6-dev): Mesa's offscreen OpenGL (llvmpipe), the 3-D renderer's only GL.
+pkg_check_modules(osmesa REQUIRED IMPORTED_TARGET osmesa)
 
 add_library(zmpkit_render)
 add_library(zmpkit::render ALIAS zmpkit_render)
@@ -30,6 +33,14 @@ target_sources(zmpkit_render PRIVATE
   painter.cpp
   text.cpp
   ticks.cpp
+  # 3-D: the scene of a trial at time t (scene3d.h) and the OSMesa renderer that draws it
+  camera.cpp
+  robot_scene.cpp
+  tessellate.cpp
+  trial_configuration.cpp
+  offscreen_renderer.cpp
+  gl_programs.cpp
+  robot_figure.cpp  # Fig.1: the scene rendered onto a Figure's image
 )
 target_include_directories(zmpkit_render PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # render/... private headers
-target_link_libraries(zmpkit_render PUBLIC zmpkit::core PRIVATE PkgConfig::cairo)
+target_link_libraries(zmpkit_render PUBLIC zmpkit::core PRIVATE PkgConfig::cairo PkgConfig::osmesa)

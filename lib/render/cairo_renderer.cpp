@@ -39,15 +39,18 @@ struct Rendered {
   std::string error;
 };
 
-// Lays out and paints `figure` on `cr`, whose user space is in points; empty, or cairo's complaint.
-std::string Draw(cairo_t* cr, const Figure& figure, const RenderOptions& options, double decimation_px_per_pt) {
-  // Unhinted metrics: text advances scale with the size, so PNG and PDF lay out identically.
+// Unhinted metrics: text advances scale with the size, so PNG and PDF lay out identically.
+void SetUnhintedFonts(cairo_t* cr) {
   cairo_font_options_t* font_options = cairo_font_options_create();
   cairo_font_options_set_hint_metrics(font_options, CAIRO_HINT_METRICS_OFF);
   cairo_font_options_set_hint_style(font_options, CAIRO_HINT_STYLE_NONE);
   cairo_set_font_options(cr, font_options);
   cairo_font_options_destroy(font_options);
+}
 
+// Lays out and paints `figure` on `cr`, whose user space is in points; empty, or cairo's complaint.
+std::string Draw(cairo_t* cr, const Figure& figure, const RenderOptions& options, double decimation_px_per_pt) {
+  SetUnhintedFonts(cr);
   const CairoTextMeasure measure(cr, options.font_family);
   const FigureLayout layout = LayOutFigure(figure, options.font_size_pt, decimation_px_per_pt, measure);
   PaintFigure(cr, figure, layout, options.font_family);
@@ -194,6 +197,21 @@ bool RenderFigure(const Figure& figure, ImageFormat format, const std::filesyste
 
 std::string RenderToBytes(const Figure& figure, ImageFormat format, const RenderOptions& options) {
   return DrawBytes(figure, format, options).bytes;
+}
+
+std::optional<PageArea> ImageArea(const Figure& figure, const RenderOptions& options) {
+  if (!CheckRenderable(figure, ImageFormat::kPdf, options).empty()) return std::nullopt;
+  // Text is measured in points, whatever the surface: a one-pixel one serves.
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* cr = cairo_create(surface);
+  SetUnhintedFonts(cr);
+  const CairoTextMeasure measure(cr, options.font_family);
+  const FigureLayout layout = LayOutFigure(figure, options.font_size_pt, PixelsPerPoint(kVectorDecimationDpi), measure);
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+  const Rect& area = layout.image_area;
+  return PageArea{area.left / kPointsPerMm, area.top / kPointsPerMm, area.width / kPointsPerMm,
+                  area.height / kPointsPerMm};
 }
 
 Image RenderToImage(const Figure& figure, const RenderOptions& options) {

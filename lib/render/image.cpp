@@ -74,15 +74,15 @@ std::optional<Image> ReadPng(const std::filesystem::path& path) {
   return image;
 }
 
-bool WritePng(const Image& image, const std::filesystem::path& path) {
-  if (image.width <= 0 || image.height <= 0) return false;
+cairo_surface_t* Argb32FromImage(const Image& image) {
+  if (image.width <= 0 || image.height <= 0) return nullptr;
   if (image.rgba.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4) {
-    return false;
+    return nullptr;
   }
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width, image.height);
   if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
     cairo_surface_destroy(surface);
-    return false;
+    return nullptr;
   }
   cairo_surface_flush(surface);
   unsigned char* data = cairo_image_surface_get_data(surface);
@@ -98,6 +98,12 @@ bool WritePng(const Image& image, const std::filesystem::path& path) {
     }
   }
   cairo_surface_mark_dirty(surface);
+  return surface;
+}
+
+bool WritePng(const Image& image, const std::filesystem::path& path) {
+  cairo_surface_t* surface = Argb32FromImage(image);
+  if (surface == nullptr) return false;
   std::string bytes;
   const cairo_status_t status = cairo_surface_write_to_png_stream(surface, AppendToString, &bytes);
   cairo_surface_destroy(surface);

@@ -201,6 +201,14 @@ FigureLayout LayOutFigure(const Figure& figure, double font_size_pt, double deci
     bottom = layout.first_note_baseline - kAscent * m.note_size - m.gap;
   }
 
+  layout.image_area = {m.pad, top, std::max(0.0, width - 2.0 * m.pad), std::max(0.0, bottom - top)};
+  if (figure.image && figure.image->width > 0 && figure.image->height > 0) {
+    const Rect& area = layout.image_area;
+    const double scale = std::min(area.width / figure.image->width, area.height / figure.image->height);
+    const double w = scale * figure.image->width, h = scale * figure.image->height;
+    layout.image_box = {area.center_x() - 0.5 * w, area.center_y() - 0.5 * h, w, h};
+  }
+
   const std::size_t panel_count = figure.panels.size();
   if (panel_count == 0) return layout;
   const double block = (bottom - top) / static_cast<double>(panel_count);

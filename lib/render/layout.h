@@ -64,6 +64,10 @@ struct FigureLayout {
   std::vector<PanelLayout> panels;
   std::vector<std::string> note_lines;  ///< the notes, wrapped to the page width
   double notes_left{0.0}, first_note_baseline{0.0}, note_line_height{0.0};
+  /// Between the title and the notes, inside the padding: where a Figure::image may go.
+  Rect image_area;
+  /// The image fitted into image_area with its aspect kept, centred; zero size without an image.
+  Rect image_box;
 };
 
 /// Page points per millimetre.

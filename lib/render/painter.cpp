@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "render/cairo_image.h"
 #include "render/geometry.h"
 #include "render/legend.h"
 
@@ -338,6 +339,23 @@ void PaintPanel(cairo_t* cr, const Panel& panel, const PanelLayout& p, const Lay
   ShowText(cr, family, panel.title, p.title_baseline, Align::kCenter, m.title_size, false, kInk);
 }
 
+// The image scaled into `box` (bilinear where it is resampled; PDF and SVG keep its pixels).
+void DrawImage(cairo_t* cr, const Image& image, const Rect& box) {
+  if (!(box.width > 0.0) || !(box.height > 0.0)) return;
+  cairo_surface_t* surface = Argb32FromImage(image);
+  if (surface == nullptr) return;
+  cairo_save(cr);
+  cairo_rectangle(cr, box.left, box.top, box.width, box.height);
+  cairo_clip(cr);
+  cairo_translate(cr, box.left, box.top);
+  cairo_scale(cr, box.width / image.width, box.height / image.height);
+  cairo_set_source_surface(cr, surface, 0.0, 0.0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_BILINEAR);
+  cairo_paint(cr);
+  cairo_restore(cr);
+  cairo_surface_destroy(surface);
+}
+
 }  // namespace
 
 void SelectFont(cairo_t* cr, const std::string& family, double size_pt, bool bold) {
@@ -359,6 +377,7 @@ void PaintFigure(cairo_t* cr, const Figure& figure, const FigureLayout& layout, 
   const LayoutMetrics& m = layout.metrics;
   cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
   cairo_paint(cr);  // the whole surface: a PNG's last, partly covered pixel row too
+  if (figure.image) DrawImage(cr, *figure.image, layout.image_box);
 
   ShowText(cr, font_family, figure.title, layout.title_baseline, Align::kCenter, m.title_size, true, kInk);
   for (std::size_t i = 0; i < figure.panels.size() && i < layout.panels.size(); ++i) {

@@ -50,6 +50,17 @@ bool RenderFigure(const Figure& figure, ImageFormat format, const std::filesyste
 /// The bytes RenderFigure would write; empty when CheckRenderable objects.
 std::string RenderToBytes(const Figure& figure, ImageFormat format, const RenderOptions& options);
 
+/// A rectangle on a figure's page [mm], from the page's top-left corner.
+struct PageArea {
+  double left_mm{0.0}, top_mm{0.0}, width_mm{0.0}, height_mm{0.0};
+};
+
+/// Where a Figure::image goes on `figure`'s page as laid out with `options`' font: the space
+/// between the title and the notes, inside the page's padding (the image is fitted into it with
+/// its aspect kept, so an image of this area's aspect fills it). nullopt when CheckRenderable
+/// objects to the figure as a vector figure (its size or the font size).
+std::optional<PageArea> ImageArea(const Figure& figure, const RenderOptions& options);
+
 /// In memory, for tests and for the video: the PNG's pixels, round(width_mm / 25.4 * dpi) by
 /// round(height_mm / 25.4 * dpi). An empty image when CheckRenderable objects.
 Image RenderToImage(const Figure& figure, const RenderOptions& options);

@@ -7,8 +7,11 @@
 /// what a figure shows, and no scene code knows about pixels.
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "zmpkit/render/image.h"
 
 namespace zmpkit::render {
 
@@ -80,11 +83,15 @@ struct Panel {
 };
 
 /// A figure: panels stacked top to bottom sharing the page's width, a caption of notes below (the
-/// settings that shaped the data: filters, thresholds), and its size.
+/// settings that shaped the data: filters, thresholds), and its size. A figure may show a raster
+/// picture instead of panels (Fig.1's 3-D rendering): `image`, drawn between the title and the
+/// notes, as large as fits with its aspect kept and centred (ImageArea in cairo_renderer.h says
+/// where); PDF and SVG embed its pixels.
 struct Figure {
   std::string name;                ///< file stem: "fig3_reference_zmp"
   std::string title;               ///< drawn at the top
   std::vector<Panel> panels;
+  std::shared_ptr<const Image> image;  ///< drawn when set; a figure with an image has no panels
   std::vector<std::string> notes;  ///< one line each, drawn under the panels in a smaller font
   double width_mm{84.0};           ///< a journal's single column (84 mm) or double (174 mm)
   double height_mm{70.0};
