@@ -28,3 +28,9 @@ target_link_libraries(figures_bench PRIVATE zmpkit::core zmpkit::render benchmar
 target_compile_definitions(figures_bench PRIVATE
   ZMPKIT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   ZMPKIT_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+
+# 3-D: OffscreenRenderer3D::Render of the sample robot at 640x360, 640x720, 1280x720 (issue #6).
+# `render3d_bench --png=DIR` writes the frames it draws instead of timing them.
+add_executable(render3d_bench render3d_bench.cpp)
+target_link_libraries(render3d_bench PRIVATE zmpkit::render benchmark::benchmark)
+target_compile_definitions(render3d_bench PRIVATE ZMPKIT_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

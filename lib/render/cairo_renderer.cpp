@@ -14,6 +14,7 @@
 #include "render/draw_figure.h"
 #include "render/file_output.h"
 #include "render/layout.h"
+#include "render/painter.h"
 #include "render/text.h"
 
 namespace zmpkit::render {
@@ -179,6 +180,21 @@ bool RenderFigure(const Figure& figure, ImageFormat format, const std::filesyste
 
 std::string RenderToBytes(const Figure& figure, ImageFormat format, const RenderOptions& options) {
   return DrawBytes(figure, format, options).bytes;
+}
+
+std::optional<PageArea> ImageArea(const Figure& figure, const RenderOptions& options) {
+  if (!CheckRenderable(figure, ImageFormat::kPdf, options).empty()) return std::nullopt;
+  // Text is measured in points, whatever the surface: a one-pixel one serves.
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* cr = cairo_create(surface);
+  SetUnhintedFonts(cr);
+  const CairoTextMeasure measure(cr, options.font_family);
+  const FigureLayout layout = LayOutFigure(figure, options.font_size_pt, PixelsPerPoint(kVectorDecimationDpi), measure);
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+  const Rect& area = layout.image_area;
+  return PageArea{area.left / kPointsPerMm, area.top / kPointsPerMm, area.width / kPointsPerMm,
+                  area.height / kPointsPerMm};
 }
 
 Image RenderToImage(const Figure& figure, const RenderOptions& options) {

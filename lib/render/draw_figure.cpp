@@ -5,13 +5,16 @@
 
 namespace zmpkit::render {
 
-std::string DrawFigure(cairo_t* cr, const Figure& figure, const RenderOptions& options, double decimation_px_per_pt) {
-  // Unhinted metrics: text advances scale with the size, so PNG and PDF lay out identically.
+void SetUnhintedFonts(cairo_t* cr) {
   cairo_font_options_t* font_options = cairo_font_options_create();
   cairo_font_options_set_hint_metrics(font_options, CAIRO_HINT_METRICS_OFF);
   cairo_font_options_set_hint_style(font_options, CAIRO_HINT_STYLE_NONE);
   cairo_set_font_options(cr, font_options);
   cairo_font_options_destroy(font_options);
+}
+
+std::string DrawFigure(cairo_t* cr, const Figure& figure, const RenderOptions& options, double decimation_px_per_pt) {
+  SetUnhintedFonts(cr);
 
   const CairoTextMeasure measure(cr, options.font_family);
   const FigureLayout layout = LayOutFigure(figure, options.font_size_pt, decimation_px_per_pt, measure);

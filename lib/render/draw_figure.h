@@ -11,6 +11,9 @@
 
 namespace zmpkit::render {
 
+/// Unhinted metrics: text advances scale with the size, so PNG and PDF lay out identically.
+void SetUnhintedFonts(cairo_t* cr);
+
 /// Paints `figure` on `cr`; `decimation_px_per_pt` is the resolution long series are thinned for.
 /// Returns empty, or cairo's complaint.
 std::string DrawFigure(cairo_t* cr, const Figure& figure, const RenderOptions& options, double decimation_px_per_pt);

@@ -12,6 +12,7 @@
 #include "render/encode_pipeline.h"
 #include "render/h264_encoder.h"
 #include "render/video_canvas.h"
+#include "zmpkit/render/scene3d.h"
 
 namespace zmpkit::render {
 namespace {
@@ -63,6 +64,9 @@ std::string CheckVideoOptions(const VideoOptions& options) {
   }
   if (!(options.plot_span_s > 0.0) || !std::isfinite(options.plot_span_s)) {
     return fmt::format("the plots' span must be positive, not {} s", options.plot_span_s);
+  }
+  if (!CameraPresetFromString(options.camera)) {
+    return fmt::format("'{}' is not a camera preset (front, side, three-quarter, top)", options.camera);
   }
   return {};
 }
