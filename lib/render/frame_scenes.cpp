@@ -93,7 +93,9 @@ std::vector<std::array<double, 2>> Vertices(const Polygon2& polygon) {
   return vertices;
 }
 
-std::string TimeTitle(const ZmpAnalysis& a, double t) { return fmt::format("{}  t = {:.3f} s", a.trial_name, t); }
+std::string Title(const ZmpAnalysis& a, double t, bool with_time, const char* view) {
+  return with_time ? fmt::format("{}  t = {:.3f} s", a.trial_name, t) : std::string(view);
+}
 
 }  // namespace
 
@@ -185,7 +187,7 @@ Figure FrameScenes::TopView(double t) const {
   const SampleInstant at = LocateInstant(time, t);
   Figure figure;
   figure.name = "top_view_frame";
-  figure.title = TimeTitle(a_, t);
+  figure.title = Title(a_, t, options_.time_in_title, "top view");
   figure.width_mm = width_mm();
   figure.height_mm = height_mm();
   Panel& panel = figure.panels.emplace_back();
@@ -271,7 +273,7 @@ Figure FrameScenes::Plots(double t) const {
 
   Figure figure;
   figure.name = "plots_frame";
-  figure.title = TimeTitle(a_, t);
+  figure.title = Title(a_, t, options_.time_in_title, "ZMP against time");
   figure.width_mm = width_mm();
   figure.height_mm = height_mm();
   const std::vector<Trace> traces = Traces(a_, /*with_com=*/false);

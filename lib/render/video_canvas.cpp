@@ -90,6 +90,7 @@ class VideoCanvas final : public VideoFrameRenderer {
     scene.t_end = options.t_end;
     scene.history_s = options.history_s;
     scene.plot_span_s = options.plot_span_s;
+    scene.time_in_title = options.layout != VideoLayout::kComposite;  // the robot's corner shows it
     RenderOptions render;
     render.dpi = scene.dpi;
     render.font_size_pt = kVideoFontPt;

@@ -47,6 +47,9 @@ struct FrameSceneOptions {
   /// The time plots show the whole span when it is at most this long; else a window this long
   /// that scrolls with t (t at its middle, clamped to the span's ends) [s].
   double plot_span_s{10.0};
+  /// Titles name the trial and the instant ("walk  t = 1.234 s"); off, they name the view only
+  /// ("top view", "ZMP against time"), for a composite whose other part shows the instant.
+  bool time_in_title{true};
 };
 
 /// Why the options cannot make frames of `analysis` (a size or resolution that is not positive, a
