@@ -37,6 +37,7 @@ target_sources(zmpkit_render PRIVATE
   camera.cpp
   robot_scene.cpp
   tessellate.cpp
+  stl_mesh.cpp
   trial_configuration.cpp
   offscreen_renderer.cpp
   gl_programs.cpp

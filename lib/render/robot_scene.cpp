@@ -151,7 +151,7 @@ std::optional<RobotSceneBuilder> RobotSceneBuilder::Create(const Trial& trial, c
       std::optional<Mesh3D> mesh = ShapeMesh(shape, why);
       if (!mesh) {
         if (shape.kind == VisualShape::Kind::kMesh && shape.mesh_vertices.cols() == 0 && !shape.mesh_path.empty()) {
-          ++stats.skipped_mesh_files;
+          ++stats.skipped_mesh_files;  // not STL, or unreadable
         } else {
           ++stats.skipped_bad_shapes;
         }

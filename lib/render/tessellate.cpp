@@ -1,5 +1,7 @@
 #include "render/tessellate.h"
 
+#include "render/stl_mesh.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -203,15 +205,14 @@ std::optional<Mesh3D> ShapeMesh(const VisualShape& shape, std::string& why) {
       why = fmt::format("a capsule of radius {} m and length {} m", s.x(), s.y());
       return std::nullopt;
     case VisualShape::Kind::kMesh: {
-      if (shape.mesh_vertices.cols() == 0) {
-        why = shape.mesh_path.empty() ? "a mesh without vertices" : "a mesh file (" + shape.mesh_path + ")";
-        return std::nullopt;
-      }
       if (!(Positive(s.x()) && Positive(s.y()) && Positive(s.z()))) {
         why = fmt::format("a mesh scaled by {} {} {}", s.x(), s.y(), s.z());
         return std::nullopt;
       }
-      return TriangleMesh(shape.mesh_vertices, shape.mesh_triangles, s, why);
+      if (shape.mesh_vertices.cols() > 0) return TriangleMesh(shape.mesh_vertices, shape.mesh_triangles, s, why);
+      if (!shape.mesh_path.empty() && IsStlPath(shape.mesh_path)) return ReadStlMesh(shape.mesh_path, s, why);
+      why = shape.mesh_path.empty() ? "a mesh without vertices" : "a mesh file not read (" + shape.mesh_path + ")";
+      return std::nullopt;
     }
   }
   why = "an unknown shape kind";

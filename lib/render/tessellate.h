@@ -37,7 +37,8 @@ std::optional<Mesh3D> TriangleMesh(const Eigen::Matrix3Xd& vertices, const Eigen
                                    const Eigen::Vector3d& scale, std::string& why);
 
 /// The mesh of one model shape; nullopt with `why` for a size that is not positive and finite, a
-/// bad inline mesh, or a mesh given only as a file (`mesh_path`; files are not read).
+/// bad inline mesh, a mesh file that cannot be read, or one that is not STL (stl_mesh.h: only STL
+/// files are read).
 std::optional<Mesh3D> ShapeMesh(const VisualShape& shape, std::string& why);
 
 }  // namespace zmpkit::render

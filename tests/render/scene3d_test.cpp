@@ -4,6 +4,9 @@
 #include "zmpkit/render/scene3d.h"
 
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <numbers>
 
@@ -108,6 +111,61 @@ TEST(Tessellate, InlineMeshFacesAreFlatAndBadIndicesRefused) {
   EXPECT_FALSE(ShapeMesh(flat, why));
   flat.size = {0.1, kNaN, 0.1};
   EXPECT_FALSE(ShapeMesh(flat, why));
+}
+
+// A unit right tetrahedron's four faces as STL, binary and ASCII, read back scaled.
+TEST(Tessellate, StlFilesBinaryAndAscii) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "zmpkit_render3d_stl_test";
+  std::filesystem::create_directories(dir);
+  const float corners[4][3][3] = {{{0, 0, 0}, {0, 1, 0}, {1, 0, 0}},
+                                  {{0, 0, 0}, {1, 0, 0}, {0, 0, 1}},
+                                  {{0, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+                                  {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  {
+    std::ofstream out(dir / "tetra.stl", std::ios::binary);
+    out << std::string(80, ' ');  // a header
+    const std::uint32_t count = 4;
+    out.write(reinterpret_cast<const char*>(&count), 4);
+    for (const auto& face : corners) {
+      const float normal[3] = {0, 0, 0};
+      out.write(reinterpret_cast<const char*>(normal), 12);
+      out.write(reinterpret_cast<const char*>(face), 36);
+      out.write("\0\0", 2);
+    }
+  }
+  {
+    std::ofstream out(dir / "tetra_ascii.STL");
+    out << "solid tetra\n";
+    for (const auto& face : corners) {
+      out << "facet normal 0 0 0\nouter loop\n";
+      for (const auto& v : face) out << "vertex " << v[0] << " " << v[1] << " " << v[2] << "\n";
+      out << "endloop\nendfacet\n";
+    }
+    out << "endsolid tetra\n";
+  }
+  VisualShape shape;
+  shape.kind = VisualShape::Kind::kMesh;
+  shape.size = {2.0, 2.0, 2.0};
+  for (const char* name : {"tetra.stl", "tetra_ascii.STL"}) {
+    shape.mesh_path = (dir / name).string();
+    std::string why;
+    const std::optional<Mesh3D> mesh = ShapeMesh(shape, why);
+    ASSERT_TRUE(mesh) << name << ": " << why;
+    EXPECT_EQ(mesh->triangles(), 4u) << name;
+    EXPECT_TRUE(Extent(*mesh).isApprox(Eigen::Vector3f::Constant(2.0f))) << name;  // scaled
+    // Every face wound outwards, as the corners above are: its normal away from the centroid.
+    for (std::size_t t = 0; t < mesh->indices.size(); t += 3) {
+      const Eigen::Vector3f centre = Eigen::Vector3f::Constant(0.5f);  // (0.25 · 2) each way
+      EXPECT_GT(mesh->normals[mesh->indices[t]].dot(mesh->positions[mesh->indices[t]] - centre), 0.0f) << name;
+    }
+  }
+  // A binary file cut short is neither binary nor ASCII STL: refused with the reason.
+  std::filesystem::resize_file(dir / "tetra.stl", 120);
+  shape.mesh_path = (dir / "tetra.stl").string();
+  std::string why;
+  EXPECT_FALSE(ShapeMesh(shape, why));
+  EXPECT_NE(why.find("neither binary STL"), std::string::npos) << why;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Camera, PoseIsRightHandedAndLooksAtTheTarget) {

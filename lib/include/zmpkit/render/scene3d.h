@@ -172,7 +172,7 @@ struct RobotSceneStats {
   std::size_t links_without_shapes{0};   ///< neither: nothing is drawn for them
   std::size_t shapes{0};                 ///< tessellated and drawn
   std::size_t triangles{0};              ///< of the robot's meshes
-  std::size_t skipped_mesh_files{0};     ///< kMesh with only an external file (mesh_path): not read
+  std::size_t skipped_mesh_files{0};     ///< kMesh with only a file (mesh_path) not STL or not readable
   std::size_t skipped_bad_shapes{0};     ///< a size not positive and finite, an index out of range
 };
 
