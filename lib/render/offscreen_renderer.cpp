@@ -25,8 +25,8 @@ using Matrix4f = Eigen::Matrix4f;
 
 // The grid lines fade into the floor's fill between these distances from the floor's centre, in
 // camera distances: the minor lines close to the robot, the major ones further out.
-constexpr double kMinorFadeStart = 0.5, kMinorFadeEnd = 1.0;
-constexpr double kMajorFadeStart = 1.5, kMajorFadeEnd = 3.0;
+constexpr double kMinorFadeStart = 0.35, kMinorFadeEnd = 0.7;
+constexpr double kMajorFadeStart = 1.2, kMajorFadeEnd = 2.4;
 
 // The GL projection of a camera, with clip-space y negated: GL's first row in memory is the bottom
 // one, so drawing upside down makes glReadPixels hand back the image's top row first (no copy to
