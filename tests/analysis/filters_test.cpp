@@ -4,10 +4,13 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "zmpkit/analysis/differentiation.h"
 #include "zmpkit/core/assert.h"
 
 namespace zmpkit {
@@ -613,6 +616,179 @@ TEST(FiltFiltTest, SmoothsNoiseAndKeepsTheMean) {
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = 2.0 + (i % 2 == 0 ? 1.0 : -1.0);
   const std::vector<double> y = Smoothed(s, x);
   for (std::size_t i = 1000; i < 2000; ++i) EXPECT_NEAR(y[i], 2.0, 1e-9) << i;
+}
+
+// --- the checks and batched forms the analysis runs on every series ------------------------------
+
+TEST(AllFiniteTest, EmptyAndFiniteSeriesOfEveryLength) {
+  EXPECT_TRUE(AllFinite({}));
+  // Lengths around the eight sums side by side and the tail after them; the largest finite
+  // doubles and subnormals are finite too (v - v is still 0 for them).
+  for (std::size_t n = 1; n <= 25; ++n) {
+    std::vector<double> x(n);
+    for (std::size_t i = 0; i < n; ++i) x[i] = (i % 3 == 0 ? -1.0 : 1.0) * static_cast<double>(i) * 0.37;
+    EXPECT_TRUE(AllFinite(x)) << n;
+    x[n / 2] = std::numeric_limits<double>::max();
+    x[n - 1] = -std::numeric_limits<double>::denorm_min();
+    EXPECT_TRUE(AllFinite(x)) << n;
+  }
+}
+
+TEST(AllFiniteTest, OneNaNOrInfinityAnywhereIsFound) {
+  const double bad[] = {kNaN, std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (std::size_t n = 1; n <= 25; ++n) {
+    for (std::size_t at = 0; at < n; ++at) {
+      for (const double value : bad) {
+        std::vector<double> x(n, 2.5);
+        x[at] = value;
+        EXPECT_FALSE(AllFinite(x)) << "length " << n << ", " << value << " at " << at;
+      }
+    }
+  }
+  // +Inf and -Inf in two of the sums: their sum is NaN, still not zero.
+  std::vector<double> x(16, 1.0);
+  x[1] = std::numeric_limits<double>::infinity();
+  x[2] = -std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(AllFinite(x));
+}
+
+// Equal to the last bit, NaN where the other is NaN.
+void ExpectSameBits(std::span<const double> actual, std::span<const double> expected, const std::string& what) {
+  ASSERT_EQ(actual.size(), expected.size()) << what;
+  for (std::size_t i = 0; i < actual.size(); ++i) {
+    if (std::isnan(expected[i])) {
+      EXPECT_TRUE(std::isnan(actual[i])) << what << ", sample " << i;
+    } else {
+      EXPECT_EQ(actual[i], expected[i]) << what << ", sample " << i;
+    }
+  }
+}
+
+// Rows for the batched filters: every path they take. Nine full-length finite rows of different
+// shapes (batches of four, four and one), rows with a masked sample and an infinity (the
+// run-by-run path), one of another length between them (a batch ends there), and rows of one
+// and two samples.
+std::vector<std::vector<double>> MixedRows() {
+  std::vector<std::vector<double>> rows;
+  for (int r = 0; r < 9; ++r) {
+    std::vector<double> x(700);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double t = 0.001 * static_cast<double>(i);
+      x[i] = std::sin(2 * kPi * (1.0 + r) * t + r) + 0.1 * r * t + 0.01 * std::cos(2 * kPi * 90.0 * t);
+    }
+    rows.push_back(x);
+    if (r == 2) {
+      std::vector<double> masked = x;
+      masked[100] = kNaN;
+      masked[400] = std::numeric_limits<double>::infinity();
+      rows.push_back(masked);
+    }
+    if (r == 5) rows.push_back(std::vector<double>(x.begin(), x.begin() + 333));
+  }
+  rows.push_back({4.0});
+  rows.push_back({4.0, -1.0});
+  rows.push_back(rows[0]);  // a row alone at the end after the short ones
+  return rows;
+}
+
+std::vector<std::span<const double>> ReadSpans(const std::vector<std::vector<double>>& rows) {
+  return {rows.begin(), rows.end()};
+}
+std::vector<std::span<double>> WriteSpans(std::vector<std::vector<double>>& rows) {
+  return {rows.begin(), rows.end()};
+}
+std::vector<std::vector<double>> SameShape(const std::vector<std::vector<double>>& rows) {
+  std::vector<std::vector<double>> out;
+  for (const auto& row : rows) out.emplace_back(row.size(), 12345.0);
+  return out;
+}
+
+TEST(FiltFiltRowsTest, EqualsFiltFiltRowByRowToTheLastBit) {
+  const std::vector<std::vector<double>> rows = MixedRows();
+  for (const auto& sections : {DesignButterworthLowPass(2, 25.0, 1000.0), DesignButterworthLowPass(3, 8.0, 1000.0),
+                               std::vector<SecondOrderSection>{}}) {
+    std::vector<std::vector<double>> out = SameShape(rows);
+    FiltFiltRows(sections, ReadSpans(rows), WriteSpans(out));
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      ExpectSameBits(out[r], Smoothed(sections, rows[r]), "row " + std::to_string(r) + " of " +
+                                                              std::to_string(sections.size()) + " sections");
+    }
+  }
+}
+
+TEST(FiltFiltRowsTest, NoRowsAndMismatchedShapesAreBugs) {
+  const auto s = DesignButterworthLowPass(2, 25.0, 1000.0);
+  EXPECT_NO_THROW(FiltFiltRows(s, {}, {}));
+  const std::vector<std::vector<double>> rows = {std::vector<double>(50, 1.0), std::vector<double>(50, 2.0)};
+  std::vector<std::vector<double>> one = {std::vector<double>(50)};
+  EXPECT_THROW(FiltFiltRows(s, ReadSpans(rows), WriteSpans(one)), InternalError);
+  std::vector<std::vector<double>> short_out = {std::vector<double>(50), std::vector<double>(49)};
+  EXPECT_THROW(FiltFiltRows(s, ReadSpans(rows), WriteSpans(short_out)), InternalError);
+}
+
+TEST(DifferentiatorRowsTest, SmoothRowsAndDerivativeRowsEqualTheOneRowForms) {
+  // The defaults, smoothing off, Savitzky-Golay off (finite differences), both off.
+  const double dt = 0.001;
+  std::vector<DerivativeOptions> settings(4);
+  settings[1].lowpass.enabled = false;
+  settings[2].savitzky_golay.enabled = false;
+  settings[3].lowpass.enabled = false;
+  settings[3].savitzky_golay.enabled = false;
+  const std::vector<std::vector<double>> rows = MixedRows();
+  for (std::size_t o = 0; o < settings.size(); ++o) {
+    const Differentiator d(settings[o], dt);
+    const std::string setting = "setting " + std::to_string(o);
+    std::vector<std::vector<double>> smoothed = SameShape(rows);
+    d.SmoothRows(ReadSpans(rows), WriteSpans(smoothed));
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      std::vector<double> one(rows[r].size(), 12345.0);
+      d.Smooth(rows[r], one);
+      ExpectSameBits(smoothed[r], one, setting + ", smoothed row " + std::to_string(r));
+    }
+    for (const int derivative : {1, 2}) {
+      std::vector<std::vector<double>> out = SameShape(rows);
+      d.DerivativeRows(ReadSpans(rows), derivative, WriteSpans(out));
+      // In place: each output row is its own input.
+      std::vector<std::vector<double>> in_place = rows;
+      const std::vector<std::span<const double>> in_place_read(in_place.begin(), in_place.end());
+      d.DerivativeRows(in_place_read, derivative, WriteSpans(in_place));
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        std::vector<double> one(rows[r].size(), 12345.0);
+        d.Derivative(rows[r], derivative, one);
+        const std::string what = setting + ", derivative " + std::to_string(derivative) + ", row " + std::to_string(r);
+        ExpectSameBits(out[r], one, what);
+        ExpectSameBits(in_place[r], one, what + " in place");
+      }
+    }
+  }
+}
+
+TEST(DifferentiatorRowsTest, DerivativesOfAParabolaAreExactInside) {
+  // x = 3 t^2 - t + 2: Savitzky-Golay (cubic) is exact on it; the Butterworth pass keeps a
+  // parabola up to its slow start (a line passes exactly, a curvature leaves a transient near
+  // the ends), so only the inside is held to the closed form.
+  const double dt = 0.001;
+  const Differentiator d(DerivativeOptions{}, dt);
+  const Polynomial p{{2.0, -1.0, 3.0}};
+  std::vector<std::vector<double>> rows(5, Sampled(p, 0, 0.0, dt, 2000));
+  std::vector<std::vector<double>> first = SameShape(rows), second = SameShape(rows);
+  d.DerivativeRows(ReadSpans(rows), 1, WriteSpans(first));
+  d.DerivativeRows(ReadSpans(rows), 2, WriteSpans(second));
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    for (std::size_t i = 500; i < 1500; ++i) {
+      const double t = dt * static_cast<double>(i);
+      EXPECT_NEAR(first[r][i], p.Derivative(1, t), 1e-6) << r << " " << i;
+      EXPECT_NEAR(second[r][i], 6.0, 1e-4) << r << " " << i;
+    }
+  }
+}
+
+TEST(DifferentiatorRowsTest, MismatchedRowCountsAreBugs) {
+  const Differentiator d(DerivativeOptions{}, 0.001);
+  const std::vector<std::vector<double>> rows = {std::vector<double>(50, 1.0), std::vector<double>(50, 2.0)};
+  std::vector<std::vector<double>> one = {std::vector<double>(50)};
+  EXPECT_THROW(d.SmoothRows(ReadSpans(rows), WriteSpans(one)), InternalError);
+  EXPECT_THROW(d.DerivativeRows(ReadSpans(rows), 1, WriteSpans(one)), InternalError);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -173,6 +175,110 @@ TEST(CompareSeries2Test, NothingToCompareIsUndefined) {
   const std::vector<double> one = {1.0};
   const std::vector<double> none = {};
   EXPECT_ANY_THROW(CompareSeries2(one, one, one, none, one));
+}
+
+// ---------------------------------------------------------------------------------------------
+// ComparePlanarByGroup
+
+void ExpectSameStats(const ErrorStats& actual, const ErrorStats& expected, const std::string& what) {
+  EXPECT_EQ(actual.samples, expected.samples) << what;
+  for (const auto& [a, e, name] : {std::tuple{actual.rms, expected.rms, "rms"},
+                                   std::tuple{actual.max_abs, expected.max_abs, "max_abs"},
+                                   std::tuple{actual.bias, expected.bias, "bias"},
+                                   std::tuple{actual.std, expected.std, "std"},
+                                   std::tuple{actual.max_abs_time_s, expected.max_abs_time_s, "max_abs_time_s"}}) {
+    if (std::isnan(e)) {
+      EXPECT_TRUE(std::isnan(a)) << what << " " << name;
+    } else {
+      EXPECT_EQ(a, e) << what << " " << name;  // the same sums in the same order: the same bits
+    }
+  }
+}
+
+TEST(ComparePlanarByGroupTest, KnownErrorsPerGroup) {
+  // Errors (3, 4) and (6, 8) in group 0, (0, -1) in group 1, (1, 0) in group 7 (no group of its
+  // own: counted in "all" only), and a sample with x unknown in group 1 (y counts, planar not).
+  const std::vector<double> ax = {3.0, 6.0, 0.0, 1.0, kNaN};
+  const std::vector<double> ay = {4.0, 8.0, -1.0, 0.0, 2.0};
+  const std::vector<double> bx(5, 0.0), by(5, 0.0);
+  const std::vector<double> t = {0.0, 0.1, 0.2, 0.3, 0.4};
+  const std::vector<std::uint8_t> group = {0, 0, 1, 7, 1};
+  const std::vector<PlanarErrorStats> stats = ComparePlanarByGroup(ax, ay, bx, by, t, group, 3);
+  ASSERT_EQ(stats.size(), 4u);
+  // all: x errors 3, 6, 0, 1; y errors 4, 8, -1, 0, 2; planar 5, 10, 1, 1.
+  EXPECT_EQ(stats[0].x.samples, 4u);
+  EXPECT_DOUBLE_EQ(stats[0].x.bias, 2.5);
+  EXPECT_EQ(stats[0].y.samples, 5u);
+  EXPECT_DOUBLE_EQ(stats[0].y.bias, 13.0 / 5.0);
+  EXPECT_EQ(stats[0].planar.samples, 4u);
+  EXPECT_DOUBLE_EQ(stats[0].planar.rms, std::sqrt(127.0 / 4.0));
+  EXPECT_EQ(stats[0].planar.max_abs, 10.0);
+  EXPECT_EQ(stats[0].planar.max_abs_time_s, 0.1);
+  // group 0: planar 5 and 10.
+  EXPECT_EQ(stats[1].planar.samples, 2u);
+  EXPECT_DOUBLE_EQ(stats[1].planar.bias, 7.5);
+  EXPECT_DOUBLE_EQ(stats[1].planar.std, 2.5);
+  // group 1: x error 0 (one sample), y errors -1 and 2, planar 1.
+  EXPECT_EQ(stats[2].x.samples, 1u);
+  EXPECT_EQ(stats[2].x.rms, 0.0);
+  EXPECT_EQ(stats[2].y.samples, 2u);
+  EXPECT_DOUBLE_EQ(stats[2].y.bias, 0.5);
+  EXPECT_EQ(stats[2].y.max_abs, 2.0);
+  EXPECT_EQ(stats[2].y.max_abs_time_s, 0.4);
+  EXPECT_EQ(stats[2].planar.samples, 1u);
+  EXPECT_EQ(stats[2].planar.rms, 1.0);
+  // group 2 has no sample: undefined, not zero.
+  EXPECT_EQ(stats[3].planar.samples, 0u);
+  EXPECT_TRUE(std::isnan(stats[3].x.rms));
+  EXPECT_TRUE(std::isnan(stats[3].planar.bias));
+}
+
+TEST(ComparePlanarByGroupTest, EqualsCompareSeriesWithTheGroupsMasksToTheLastBit) {
+  // The oracle: CompareSeries and CompareSeries2 over each group's mask.
+  const std::size_t n = 5000;
+  std::vector<double> ax(n), ay(n), bx(n), by(n), t(n);
+  std::vector<std::uint8_t> group(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = 0.001 * static_cast<double>(i);
+    t[i] = s;
+    ax[i] = 0.03 + 0.1 * std::sin(3.0 * s);
+    ay[i] = -0.02 + 0.05 * std::cos(5.0 * s);
+    bx[i] = 0.1 * std::sin(3.0 * s + 0.01) + 0.001 * std::sin(97.0 * s);
+    by[i] = 0.05 * std::cos(5.0 * s - 0.02);
+    group[i] = static_cast<std::uint8_t>((i / 37) % 5);  // 3 and 4: beyond the 3 groups
+  }
+  for (std::size_t i = 0; i < n; i += 101) ax[i] = kNaN;
+  for (std::size_t i = 50; i < n; i += 173) by[i] = kInf;
+  const std::size_t groups = 3;
+  const std::vector<PlanarErrorStats> stats = ComparePlanarByGroup(ax, ay, bx, by, t, group, groups);
+  ASSERT_EQ(stats.size(), groups + 1);
+  for (std::size_t g = 0; g <= groups; ++g) {
+    std::vector<std::uint8_t> use;
+    if (g > 0) {
+      use.resize(n);
+      for (std::size_t i = 0; i < n; ++i) use[i] = group[i] == g - 1 ? 1 : 0;
+    }
+    const std::string what = "entry " + std::to_string(g);
+    ExpectSameStats(stats[g].x, CompareSeries(ax, bx, t, use), what + " x");
+    ExpectSameStats(stats[g].y, CompareSeries(ay, by, t, use), what + " y");
+    ExpectSameStats(stats[g].planar, CompareSeries2(ax, ay, bx, by, t, use), what + " planar");
+  }
+  // No groups: the overall entry alone.
+  const std::vector<PlanarErrorStats> overall = ComparePlanarByGroup(ax, ay, bx, by, t, group, 0);
+  ASSERT_EQ(overall.size(), 1u);
+  ExpectSameStats(overall[0].planar, stats[0].planar, "groups = 0");
+}
+
+TEST(ComparePlanarByGroupTest, EmptyInputAndMismatchedLengths) {
+  const std::vector<PlanarErrorStats> none = ComparePlanarByGroup({}, {}, {}, {}, {}, {}, 2);
+  ASSERT_EQ(none.size(), 3u);
+  for (const PlanarErrorStats& s : none) {
+    EXPECT_EQ(s.planar.samples, 0u);
+    EXPECT_TRUE(std::isnan(s.planar.rms));
+  }
+  const std::vector<double> two = {1.0, 2.0};
+  const std::vector<std::uint8_t> one_group = {0};
+  EXPECT_ANY_THROW(ComparePlanarByGroup(two, two, two, two, two, one_group, 1));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -5,8 +5,11 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
+
+#include "zmpkit/analysis/spikes.h"
 
 namespace zmpkit {
 namespace {
@@ -217,6 +220,65 @@ TEST(AreaTest, KnownShapes) {
   EXPECT_EQ(Area(Polygon2{V(1, 1)}), 0.0);
   EXPECT_EQ(Area(Polygon2{V(0, 0), V(2, 0)}), 0.0);
   EXPECT_TRUE(std::isnan(Area(Polygon2{V(0, 0), V(1, 0), V(kNaN, 1)})));
+}
+
+// --- flags from signed distances ---------------------------------------------------------------
+
+TEST(FlagOutsideDistanceTest, IntervalsBeyondTheToleranceWithTheirWorstDistance) {
+  // Positive inside. Samples 1-2 are outside by more than 0.4 (a run, worst 2), 3 is unknown and
+  // ends it, 4 starts another (worst 3), 5 is outside by less than the tolerance, 7 is the last.
+  const std::vector<double> distance = {1.0, -0.5, -2.0, kNaN, -3.0, -0.1, 0.2, -1.0};
+  const std::vector<Flag> flags = FlagOutsideDistance("zmp_eq4", FlagCause::kOutsideSupport, distance, 0.4);
+  ASSERT_EQ(flags.size(), 3u);
+  const SampleInterval expected[] = {{1, 3}, {4, 5}, {7, 8}};
+  const double worst[] = {2.0, 3.0, 1.0};
+  for (std::size_t i = 0; i < flags.size(); ++i) {
+    EXPECT_EQ(flags[i].series, "zmp_eq4");
+    EXPECT_EQ(flags[i].cause, FlagCause::kOutsideSupport);
+    EXPECT_EQ(flags[i].samples.begin, expected[i].begin) << i;
+    EXPECT_EQ(flags[i].samples.end, expected[i].end) << i;
+    EXPECT_EQ(flags[i].worst, worst[i]) << i;
+  }
+  // At tolerance 0 the boundary (distance 0) is not outside, but -0.1 is.
+  const std::vector<Flag> strict =
+      FlagOutsideDistance("cop", FlagCause::kOutsideSole, std::vector<double>{0.0, -0.1, 0.0, kNaN}, 0.0);
+  ASSERT_EQ(strict.size(), 1u);
+  EXPECT_EQ(strict[0].samples.begin, 1u);
+  EXPECT_EQ(strict[0].samples.end, 2u);
+  EXPECT_EQ(strict[0].cause, FlagCause::kOutsideSole);
+  EXPECT_DOUBLE_EQ(strict[0].worst, 0.1);
+  EXPECT_TRUE(FlagOutsideDistance("none", FlagCause::kOutsideSole, {}, 0.0).empty());
+  EXPECT_TRUE(FlagOutsideDistance("none", FlagCause::kOutsideSole, std::vector<double>(5, kNaN), 0.0).empty());
+}
+
+TEST(FlagOutsideDistanceTest, SameFlagsAsFlagOutsideOnThePolygons) {
+  // The oracle: FlagOutside measures the distances itself from per-sample polygons.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> coordinate(-0.3, 1.3);
+  const std::size_t n = 2000;
+  SeriesRows p(2, static_cast<Eigen::Index>(n));
+  std::vector<Polygon2> polygons(n);
+  std::vector<double> distance(n, kNaN);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto K = static_cast<Eigen::Index>(k);
+    // Runs of points walking in and out of a square that shifts, an empty polygon now and then.
+    p(0, K) = 0.5 + 0.8 * std::sin(0.01 * static_cast<double>(k)) + 0.01 * coordinate(rng);
+    p(1, K) = k % 97 == 0 ? kNaN : coordinate(rng) * 0.1 + 0.5;
+    if (k % 211 != 0) polygons[k] = Rectangle(0.001 * static_cast<double>(k % 50), 0.0, 1.0, 1.0);
+    if (!polygons[k].empty() && std::isfinite(p(1, K))) distance[k] = SignedDistance(polygons[k], p.col(K));
+  }
+  const auto polygon_at = [&](std::size_t k) -> const Polygon2& { return polygons[k]; };
+  for (const double tolerance : {0.0, 0.05}) {
+    const std::vector<Flag> expected = FlagOutside("x", FlagCause::kOutsideSole, p, polygon_at, tolerance);
+    const std::vector<Flag> actual = FlagOutsideDistance("x", FlagCause::kOutsideSole, distance, tolerance);
+    ASSERT_FALSE(expected.empty());
+    ASSERT_EQ(actual.size(), expected.size()) << tolerance;
+    for (std::size_t i = 0; i < actual.size(); ++i) {
+      EXPECT_EQ(actual[i].samples.begin, expected[i].samples.begin) << i;
+      EXPECT_EQ(actual[i].samples.end, expected[i].samples.end) << i;
+      EXPECT_EQ(actual[i].worst, expected[i].worst) << i;
+    }
+  }
 }
 
 }  // namespace
