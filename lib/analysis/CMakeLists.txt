@@ -23,3 +23,10 @@ target_sources(zmpkit_core PRIVATE
   analysis_output.cpp
 )
 target_link_libraries(zmpkit_core PRIVATE nlohmann_json::nlohmann_json)
+# GCC 12 at -O2 vectorises only loops whose trip count needs no remainder ("very cheap" cost
+# model), which leaves the filters' loops over samples scalar. The usual cost model vectorises
+# them across independent outputs; it never reorders a sum (no -ffast-math), so results are the
+# same to the bit.
+set_source_files_properties(butterworth.cpp savitzky_golay.cpp filters.cpp metrics.cpp motion.cpp reference_zmp.cpp
+  actual_zmp.cpp polygon.cpp support.cpp spikes.cpp comparisons.cpp
+  TARGET_DIRECTORY zmpkit_core PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>")

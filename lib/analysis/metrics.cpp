@@ -5,8 +5,6 @@
 #include <cstddef>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "analysis/vector_clones.h"
 #include "zmpkit/core/assert.h"
 
@@ -88,17 +86,18 @@ struct LagCorrelation {
   std::size_t pairs{0};
 };
 
-/// The correlation of every lag -max_lag..max_lag (entry max_lag + lag). Four lags per pass over
+/// The correlation of every lag -max_lag..max_lag (entry max_lag + lag). Eight lags per pass over
 /// a: each lag's sums are a chain of dependent adds, and side by side, in registers, they overlap
-/// (and vectorise) instead of waiting on each other. b is laid out reversed with max_lag undefined
-/// samples on either side, so that every lag runs over all of a (an undefined partner adds exact
-/// zeros) and the lags of one sample of a read consecutive entries. Each lag's sums still add
-/// their terms in the order of a's samples.
+/// (and vectorise) instead of waiting on each other; eight is the ±3 samples of the fine search
+/// in one pass. b is laid out reversed with max_lag undefined samples on either side, so that
+/// every lag runs over all of a (an undefined partner adds exact zeros) and the lags of one sample
+/// of a read consecutive entries. Each lag's sums still add their terms in the order of a's
+/// samples.
 ZMPKIT_VECTOR_CLONES std::vector<LagCorrelation> CorrelateAtLags(const CenteredSignal& a, std::span<const double> b,
                                                                  double mean_b, std::size_t max_lag) {
   const std::size_t n = a.value.size();
   const std::size_t lags = 2 * max_lag + 1;
-  constexpr std::size_t kGroup = 4;
+  constexpr std::size_t kGroup = 8;
   // Sample m of b, centred, at n - 1 - m + max_lag: lag index j (lag j - max_lag) pairs a[i] with
   // entry n - 1 - i + j. The last group may read kGroup - 1 entries past the last lag's.
   const std::size_t padded = n + 2 * max_lag + kGroup - 1;
@@ -114,25 +113,38 @@ ZMPKIT_VECTOR_CLONES std::vector<LagCorrelation> CorrelateAtLags(const CenteredS
   for (std::vector<double>* entries : {&b_value, &b_square, &b_defined}) entries->resize(padded, 0.0);
   std::vector<double> sum_ab(lags, 0.0), sum_aa(lags, 0.0), sum_bb(lags, 0.0), pairs(lags, 0.0);
   for (std::size_t first = 0; first < lags; first += kGroup) {
-    using Group = Eigen::Array<double, kGroup, 1>;
-    Group ab = Group::Zero(), aa = Group::Zero(), bb = Group::Zero(), both = Group::Zero();
+    // Lags first .. first + 3 in the *0 vectors, first + 4 .. first + 7 in the *1 vectors.
+    Double4 ab0{}, ab1{}, aa0{}, aa1{}, bb0{}, bb1{}, both0{}, both1{};
     for (std::size_t i = 0; i < n; ++i) {
-      const double va = a.value[i];
-      const double va_square = va * va;
-      const double a_defined = a.defined[i];
+      const double value = a.value[i];
+      const double defined = a.defined[i];
+      const Double4 va = {value, value, value, value};
+      const Double4 va_square = va * va;
+      const Double4 a_defined = {defined, defined, defined, defined};
       const std::size_t at = n - 1 - i + first;
-      const Eigen::Map<const Group> vb(b_value.data() + at), vb_square(b_square.data() + at);
-      const Eigen::Map<const Group> b_known(b_defined.data() + at);
-      ab += va * vb;  // 0 unless both are defined
-      aa += va_square * b_known;
-      bb += vb_square * a_defined;
-      both += a_defined * b_known;
+      Double4 vb0, vb1, b_known0, b_known1, vb_square0, vb_square1;
+      Load4(vb0, b_value.data() + at);
+      Load4(vb1, b_value.data() + at + 4);
+      Load4(b_known0, b_defined.data() + at);
+      Load4(b_known1, b_defined.data() + at + 4);
+      Load4(vb_square0, b_square.data() + at);
+      Load4(vb_square1, b_square.data() + at + 4);
+      ab0 += va * vb0;  // 0 unless both are defined
+      ab1 += va * vb1;
+      aa0 += va_square * b_known0;
+      aa1 += va_square * b_known1;
+      bb0 += vb_square0 * a_defined;
+      bb1 += vb_square1 * a_defined;
+      both0 += a_defined * b_known0;
+      both1 += a_defined * b_known1;
     }
     for (std::size_t g = 0; g < kGroup && first + g < lags; ++g) {
-      sum_ab[first + g] = ab[g];
-      sum_aa[first + g] = aa[g];
-      sum_bb[first + g] = bb[g];
-      pairs[first + g] = both[g];
+      const std::size_t lane = g % 4;
+      const bool low = g < 4;
+      sum_ab[first + g] = low ? ab0[lane] : ab1[lane];
+      sum_aa[first + g] = low ? aa0[lane] : aa1[lane];
+      sum_bb[first + g] = low ? bb0[lane] : bb1[lane];
+      pairs[first + g] = low ? both0[lane] : both1[lane];
     }
   }
   std::vector<LagCorrelation> by_lag(lags);

@@ -1,6 +1,8 @@
 #include "zmpkit/analysis/reference_zmp.h"
 
+#include <algorithm>
 #include <cmath>
+#include <span>
 #include <vector>
 
 #include "zmpkit/core/assert.h"
@@ -49,22 +51,29 @@ struct ZmpSums {
   }
 };
 
-// A body's three coordinates, smoothed, with their accelerations (smoothed) and raw accelerations.
-struct PointTrack {
-  std::vector<double> p[3], a[3], a_raw[3];
-  explicit PointTrack(std::size_t n) {
-    for (int i = 0; i < 3; ++i) { p[i].resize(n); a[i].resize(n); a_raw[i].resize(n); }
-  }
-  void Fill(const SeriesRows& rows, Eigen::Index first_row, const Differentiator& d) {
-    const std::vector<std::span<const double>> raw = RowsToRead(rows, first_row, 3);
-    const std::span<double> smoothed[3] = {p[0], p[1], p[2]};
+// Bodies' coordinates (three rows each), smoothed, with their accelerations (smoothed) and raw
+// accelerations. Several bodies at once: their rows go through the batched smoothing together,
+// four lanes at a time (one body alone would leave a lane of four empty).
+struct PointTracks {
+  std::vector<std::vector<double>> p, a, a_raw;  // row 3 b + i: coordinate i of body b
+  PointTracks(std::size_t bodies, std::size_t n)
+      : p(3 * bodies, std::vector<double>(n)), a(p), a_raw(p) {}
+
+  // Rows [first_row, first_row + 3 bodies) of `rows`; `bodies` at most the count made for.
+  void Fill(const SeriesRows& rows, Eigen::Index first_row, std::size_t bodies, const Differentiator& d) {
+    const std::size_t count = 3 * bodies;
+    const std::vector<std::span<const double>> raw = RowsToRead(rows, first_row, static_cast<Eigen::Index>(count));
+    const std::vector<std::span<double>> smoothed(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(count));
     d.SmoothRows(raw, smoothed);
-    for (int i = 0; i < 3; ++i) {
-      d.DifferentiateSmoothed(p[i], 2, a[i]);
-      d.RawDerivative(raw[static_cast<std::size_t>(i)], 2, a_raw[i]);
+    for (std::size_t r = 0; r < count; ++r) {
+      d.DifferentiateSmoothed(p[r], 2, a[r]);
+      d.RawDerivative(raw[r], 2, a_raw[r]);
     }
   }
 };
+
+// How many links ComputeReferenceZmps smooths together: 12 rows, three full batches of four.
+constexpr std::size_t kBodiesAtOnce = 4;
 
 }  // namespace
 
@@ -97,18 +106,22 @@ ReferenceZmps ComputeReferenceZmps(const TrialMotion& motion, const Differentiat
   const double min_vertical = options.min_vertical_force_ratio * motion.total_mass * g;
   ReferenceZmps out;
 
-  // Eq.4 and the full form, link by link.
+  // Eq.4 and the full form, link by link (in the links' order, whatever the grouping).
   ZmpSums sums(n), sums_raw(n);
-  PointTrack track(n);
-  for (std::size_t b = 0; b < motion.links.size(); ++b) {
-    const auto row = static_cast<Eigen::Index>(3 * b);
-    track.Fill(motion.p_WLcom, row, differentiator);
-    const double m = motion.link_mass[b];
-    sums.AddPointMass(m, track.p[0].data(), track.p[1].data(), track.p[2].data(), track.a[0].data(),
-                      track.a[1].data(), track.a[2].data(), zp, g);
-    sums_raw.AddPointMass(m, motion.p_WLcom.row(row).data(), motion.p_WLcom.row(row + 1).data(),
-                          motion.p_WLcom.row(row + 2).data(), track.a_raw[0].data(), track.a_raw[1].data(),
-                          track.a_raw[2].data(), zp, g);
+  PointTracks track(std::min(kBodiesAtOnce, motion.links.size()), n);
+  for (std::size_t first = 0; first < motion.links.size(); first += kBodiesAtOnce) {
+    const std::size_t bodies = std::min(kBodiesAtOnce, motion.links.size() - first);
+    track.Fill(motion.p_WLcom, static_cast<Eigen::Index>(3 * first), bodies, differentiator);
+    for (std::size_t j = 0; j < bodies; ++j) {
+      const std::size_t b = first + j;
+      const auto row = static_cast<Eigen::Index>(3 * b);
+      const double m = motion.link_mass[b];
+      sums.AddPointMass(m, track.p[3 * j].data(), track.p[3 * j + 1].data(), track.p[3 * j + 2].data(),
+                        track.a[3 * j].data(), track.a[3 * j + 1].data(), track.a[3 * j + 2].data(), zp, g);
+      sums_raw.AddPointMass(m, motion.p_WLcom.row(row).data(), motion.p_WLcom.row(row + 1).data(),
+                            motion.p_WLcom.row(row + 2).data(), track.a_raw[3 * j].data(),
+                            track.a_raw[3 * j + 1].data(), track.a_raw[3 * j + 2].data(), zp, g);
+    }
   }
   out.eq4 = sums.Divide(min_vertical);
   out.eq4_raw = sums_raw.Divide(min_vertical);
@@ -127,8 +140,8 @@ ReferenceZmps ComputeReferenceZmps(const TrialMotion& motion, const Differentiat
   out.full_raw = sums_raw.Divide(min_vertical);
 
   // The whole-body CoM: Eq.5 with the total mass, and Eq.6 with a constant height.
-  PointTrack com(n);
-  com.Fill(motion.p_WCom, 0, differentiator);
+  PointTracks com(1, n);
+  com.Fill(motion.p_WCom, 0, 1, differentiator);
   ZmpSums com_sums(n), com_sums_raw(n);
   const double M = motion.total_mass;
   com_sums.AddPointMass(M, com.p[0].data(), com.p[1].data(), com.p[2].data(), com.a[0].data(), com.a[1].data(),
@@ -160,7 +173,7 @@ ReferenceZmps ComputeReferenceZmps(const TrialMotion& motion, const Differentiat
     out.h_ref_m = count > 0 ? sum / static_cast<double>(count) : kNaN;
     out.h_ref_source = "mean CoM height above the ZMP plane";
   }
-  auto cart_table = [&](const std::vector<double>* p, const std::vector<double>* a, bool raw) {
+  auto cart_table = [&](const std::vector<std::vector<double>>& p, const std::vector<std::vector<double>>& a, bool raw) {
     ZmpSeries s;
     s.p.resize(2, static_cast<Eigen::Index>(n));
     for (std::size_t k = 0; k < n; ++k) {

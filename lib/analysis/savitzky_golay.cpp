@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include <Eigen/QR>
@@ -51,25 +52,43 @@ double PolynomialDerivative(const Eigen::VectorXd& coefficients, int derivative,
 }
 
 // The interior outputs y[i] = w[0] x[i] + sum_j w[j] (x[i+j] ± x[i-j]) (- when Odd), j = 1..half,
-// for every i with a full window. Made a block of outputs at a time, tap by tap: one sum per
-// output would be a chain of dependent adds; across a block they run side by side (vectorised).
+// for every i with a full window. Sixteen outputs at a time, tap by tap, their sums held in four
+// vector registers: one sum per output would be a chain of dependent adds; across a block they
+// run side by side. Each output still adds its terms in the order of j.
 template <bool Odd>
 ZMPKIT_VECTOR_CLONES void ConvolveCentred(std::span<const double> x, std::span<const double> pair_weights,
                                           std::span<double> y) {
   const std::size_t half = pair_weights.size() - 1;
-  constexpr std::size_t kBlock = 128;
-  double sums[kBlock];
-  for (std::size_t begin = half; begin + half < x.size(); begin += kBlock) {
-    const std::size_t count = std::min(kBlock, x.size() - half - begin);
-    const double* const centre = x.data() + begin;
-    for (std::size_t i = 0; i < count; ++i) sums[i] = pair_weights[0] * centre[i];
-    for (std::size_t j = 1; j <= half; ++j) {
-      const double w = pair_weights[j];
-      const double* const after = centre + j;
-      const double* const before = centre - j;
-      for (std::size_t i = 0; i < count; ++i) sums[i] += w * (Odd ? after[i] - before[i] : after[i] + before[i]);
+  if (x.size() < 2 * half + 1) return;
+  const std::size_t end = x.size() - half;  // outputs [half, end)
+  const double* const data = x.data();
+  std::size_t i = half;
+  for (; i + 16 <= end; i += 16) {
+    const double w0 = pair_weights[0];
+    const Double4 centre_weight = {w0, w0, w0, w0};
+    Double4 sum[4];
+    for (std::size_t v = 0; v < 4; ++v) {
+      Load4(sum[v], data + i + 4 * v);
+      sum[v] = centre_weight * sum[v];
     }
-    std::copy_n(sums, count, y.begin() + static_cast<std::ptrdiff_t>(begin));
+    for (std::size_t j = 1; j <= half; ++j) {
+      const double wj = pair_weights[j];
+      const Double4 w = {wj, wj, wj, wj};
+      for (std::size_t v = 0; v < 4; ++v) {
+        Double4 after, before;
+        Load4(after, data + i + 4 * v + j);
+        Load4(before, data + i + 4 * v - j);
+        sum[v] += w * (Odd ? after - before : after + before);
+      }
+    }
+    std::memcpy(y.data() + i, sum, sizeof sum);
+  }
+  for (; i < end; ++i) {
+    double sum = pair_weights[0] * data[i];
+    for (std::size_t j = 1; j <= half; ++j) {
+      sum += pair_weights[j] * (Odd ? data[i + j] - data[i - j] : data[i + j] + data[i - j]);
+    }
+    y[i] = sum;
   }
 }
 
