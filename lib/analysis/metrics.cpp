@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
+#include <span>
 #include <vector>
 
 #include "analysis/vector_clones.h"
@@ -34,16 +36,20 @@ class ErrorAccumulator {
     }
   }
 
-  ErrorStats Finish() const {
+  ErrorStats Finish() const { return FinishStats(samples_, sum_sq_, mean_, m2_, max_abs_, max_abs_time_s_); }
+
+  /// The statistics from the running sums (shared with the lanes of ErrorLanes).
+  static ErrorStats FinishStats(std::size_t samples, double sum_sq, double mean, double m2, double max_abs,
+                                double max_abs_time_s) {
     ErrorStats stats;
-    stats.samples = samples_;
-    if (samples_ == 0) return stats;
-    const double n = static_cast<double>(samples_);
-    stats.rms = std::sqrt(sum_sq_ / n);
-    stats.max_abs = max_abs_;
-    stats.bias = mean_;
-    stats.std = std::sqrt(std::max(0.0, m2_ / n));
-    stats.max_abs_time_s = max_abs_time_s_;
+    stats.samples = samples;
+    if (samples == 0) return stats;
+    const double n = static_cast<double>(samples);
+    stats.rms = std::sqrt(sum_sq / n);
+    stats.max_abs = max_abs;
+    stats.bias = mean;
+    stats.std = std::sqrt(std::max(0.0, m2 / n));
+    stats.max_abs_time_s = max_abs_time_s;
     return stats;
   }
 
@@ -56,7 +62,67 @@ class ErrorAccumulator {
   double max_abs_time_s_{kNaN};
 };
 
+using Mask4 = long long __attribute__((vector_size(32)));  // all ones or all zeros per lane
+
+/// Three ErrorAccumulators side by side, one per vector lane (x, y and planar; the fourth lane is
+/// idle): lane l makes exactly the operations ErrorAccumulator::Add would make on its own errors,
+/// the samples a lane does not use leaving it as it was. One vector division serves the three
+/// running means (the divisions, not the adds, bound the scalar update). Stored as plain arrays
+/// and loaded into vectors by AddToLanes: a std::vector of vectors need not be 32-byte aligned.
+struct ErrorLanes {
+  double count[4] = {}, sum_sq[4] = {}, mean[4] = {}, m2[4] = {};
+  double max_abs[4] = {kNaN, kNaN, kNaN, kNaN}, max_abs_time_s[4] = {kNaN, kNaN, kNaN, kNaN};
+
+  ErrorStats Finish(std::size_t lane) const {
+    return ErrorAccumulator::FinishStats(static_cast<std::size_t>(count[lane]), sum_sq[lane], mean[lane], m2[lane],
+                                         max_abs[lane], max_abs_time_s[lane]);
+  }
+};
+
+// ErrorAccumulator::Add on the lanes where `use` is set. Vectors go by reference (never by value:
+// the ABI of a vector argument differs between the AVX2 and the baseline copies of the caller).
+inline void AddToLanes(ErrorLanes& lanes, const Double4& error, const Mask4& use, double t) {
+  Double4 old_count, old_sum_sq, old_mean, old_m2, old_max_abs, old_time;
+  Load4(old_count, lanes.count);
+  Load4(old_sum_sq, lanes.sum_sq);
+  Load4(old_mean, lanes.mean);
+  Load4(old_m2, lanes.m2);
+  Load4(old_max_abs, lanes.max_abs);
+  Load4(old_time, lanes.max_abs_time_s);
+  const Double4 one = {1.0, 1.0, 1.0, 1.0};
+  const Double4 count = use ? old_count + one : old_count;
+  const Double4 sum_sq = old_sum_sq + error * error;
+  const Double4 delta = error - old_mean;
+  const Double4 mean = old_mean + delta / count;
+  const Double4 m2 = old_m2 + delta * (error - mean);
+  const Mask4 magnitude_bits = (Mask4)error & Mask4{~(1LL << 63), ~(1LL << 63), ~(1LL << 63), ~(1LL << 63)};
+  const Double4 abs_error = (Double4)magnitude_bits;  // |error| (std::abs clears the sign bit)
+  const Mask4 first = count == one;
+  const Mask4 larger = abs_error > old_max_abs;
+  const Mask4 new_max = use & (first | larger);
+  const Double4 time = {t, t, t, t};
+  const Double4 new_sum_sq = use ? sum_sq : old_sum_sq;
+  const Double4 new_mean = use ? mean : old_mean;
+  const Double4 new_m2 = use ? m2 : old_m2;
+  const Double4 new_max_abs = new_max ? abs_error : old_max_abs;
+  const Double4 new_time = new_max ? time : old_time;
+  std::memcpy(lanes.count, &count, sizeof count);
+  std::memcpy(lanes.sum_sq, &new_sum_sq, sizeof new_sum_sq);
+  std::memcpy(lanes.mean, &new_mean, sizeof new_mean);
+  std::memcpy(lanes.m2, &new_m2, sizeof new_m2);
+  std::memcpy(lanes.max_abs, &new_max_abs, sizeof new_max_abs);
+  std::memcpy(lanes.max_abs_time_s, &new_time, sizeof new_time);
+}
+
 bool Used(std::span<const std::uint8_t> use, std::size_t i) { return use.empty() || use[i] != 0; }
+
+/// 1.0 / k for k = 0 .. count (entry 0 is unused), kept per thread between calls: the lag search's
+/// running means take one per sample, and a division costs as much as the rest of the step.
+std::span<const double> Reciprocals(std::size_t count) {
+  thread_local std::vector<double> table;
+  while (table.size() <= count) table.push_back(1.0 / static_cast<double>(table.size()));
+  return {table.data(), count + 1};
+}
 
 /// A signal made zero-mean, with undefined samples set to 0 and flagged in `defined` (1 or 0),
 /// so the correlation sums run without branches and a missing sample contributes nothing.
@@ -187,40 +253,27 @@ ErrorStats CompareSeries2(std::span<const double> ax, std::span<const double> ay
   return accumulator.Finish();
 }
 
-std::vector<PlanarErrorStats> ComparePlanarByGroup(std::span<const double> ax, std::span<const double> ay,
-                                                   std::span<const double> bx, std::span<const double> by,
-                                                   std::span<const double> t, std::span<const std::uint8_t> group,
-                                                   std::size_t groups) {
+ZMPKIT_VECTOR_CLONES std::vector<PlanarErrorStats> ComparePlanarByGroup(
+    std::span<const double> ax, std::span<const double> ay, std::span<const double> bx, std::span<const double> by,
+    std::span<const double> t, std::span<const std::uint8_t> group, std::size_t groups) {
   const std::size_t n = t.size();
   ZMPKIT_DEMAND(ax.size() == n && ay.size() == n && bx.size() == n && by.size() == n && group.size() == n);
-  struct Accumulators {
-    ErrorAccumulator x, y, planar;
-  };
-  std::vector<Accumulators> accumulators(groups + 1);
-  Accumulators& all = accumulators[0];
+  std::vector<ErrorLanes> lanes(groups + 1);  // lanes x, y, planar of every sample, then of each group
   for (std::size_t i = 0; i < n; ++i) {
-    Accumulators* const own = group[i] < groups ? &accumulators[group[i] + 1u] : nullptr;
     const bool x_known = std::isfinite(ax[i]) && std::isfinite(bx[i]);
     const bool y_known = std::isfinite(ay[i]) && std::isfinite(by[i]);
     const double dx = ax[i] - bx[i];
     const double dy = ay[i] - by[i];
-    if (x_known) {
-      all.x.Add(dx, t[i]);
-      if (own != nullptr) own->x.Add(dx, t[i]);
-    }
-    if (y_known) {
-      all.y.Add(dy, t[i]);
-      if (own != nullptr) own->y.Add(dy, t[i]);
-    }
-    if (x_known && y_known) {
-      const double distance = std::sqrt(dx * dx + dy * dy);
-      all.planar.Add(distance, t[i]);
-      if (own != nullptr) own->planar.Add(distance, t[i]);
-    }
+    // The distance only where both are known: elsewhere its lane is not used.
+    const double distance = x_known && y_known ? std::sqrt(dx * dx + dy * dy) : 0.0;
+    const Double4 error = {dx, dy, distance, 0.0};
+    const Mask4 use = {x_known ? -1LL : 0LL, y_known ? -1LL : 0LL, x_known && y_known ? -1LL : 0LL, 0LL};
+    AddToLanes(lanes[0], error, use, t[i]);
+    if (group[i] < groups) AddToLanes(lanes[group[i] + 1u], error, use, t[i]);
   }
   std::vector<PlanarErrorStats> stats;
-  stats.reserve(accumulators.size());
-  for (const Accumulators& a : accumulators) stats.push_back({a.x.Finish(), a.y.Finish(), a.planar.Finish()});
+  stats.reserve(lanes.size());
+  for (const ErrorLanes& l : lanes) stats.push_back({l.Finish(0), l.Finish(1), l.Finish(2)});
   return stats;
 }
 
@@ -237,10 +290,11 @@ LagEstimate EstimateLag(std::span<const double> a, std::span<const double> b, do
   double mean_a = 0.0;
   double mean_b = 0.0;
   std::size_t both = 0;
+  const std::span<const double> reciprocal = Reciprocals(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (!std::isfinite(a[i]) || !std::isfinite(b[i])) continue;
     ++both;
-    const double weight = 1.0 / static_cast<double>(both);
+    const double weight = reciprocal[both];  // 1.0 / both, the same double
     mean_a += (a[i] - mean_a) * weight;
     mean_b += (b[i] - mean_b) * weight;
   }

@@ -64,24 +64,46 @@ ZMPKIT_VECTOR_CLONES void ConvolveCentred(std::span<const double> x, std::span<c
   const double* const data = x.data();
   std::size_t i = half;
   for (; i + 16 <= end; i += 16) {
+    // Four named sums rather than an array, which GCC keeps in memory.
     const double w0 = pair_weights[0];
     const Double4 centre_weight = {w0, w0, w0, w0};
-    Double4 sum[4];
-    for (std::size_t v = 0; v < 4; ++v) {
-      Load4(sum[v], data + i + 4 * v);
-      sum[v] = centre_weight * sum[v];
-    }
+    Double4 sum0, sum1, sum2, sum3;
+    Load4(sum0, data + i);
+    Load4(sum1, data + i + 4);
+    Load4(sum2, data + i + 8);
+    Load4(sum3, data + i + 12);
+    sum0 *= centre_weight;
+    sum1 *= centre_weight;
+    sum2 *= centre_weight;
+    sum3 *= centre_weight;
     for (std::size_t j = 1; j <= half; ++j) {
       const double wj = pair_weights[j];
       const Double4 w = {wj, wj, wj, wj};
-      for (std::size_t v = 0; v < 4; ++v) {
-        Double4 after, before;
-        Load4(after, data + i + 4 * v + j);
-        Load4(before, data + i + 4 * v - j);
-        sum[v] += w * (Odd ? after - before : after + before);
+      Double4 after0, after1, after2, after3, before0, before1, before2, before3;
+      Load4(after0, data + i + j);
+      Load4(after1, data + i + 4 + j);
+      Load4(after2, data + i + 8 + j);
+      Load4(after3, data + i + 12 + j);
+      Load4(before0, data + i - j);
+      Load4(before1, data + i + 4 - j);
+      Load4(before2, data + i + 8 - j);
+      Load4(before3, data + i + 12 - j);
+      if constexpr (Odd) {
+        sum0 += w * (after0 - before0);
+        sum1 += w * (after1 - before1);
+        sum2 += w * (after2 - before2);
+        sum3 += w * (after3 - before3);
+      } else {
+        sum0 += w * (after0 + before0);
+        sum1 += w * (after1 + before1);
+        sum2 += w * (after2 + before2);
+        sum3 += w * (after3 + before3);
       }
     }
-    std::memcpy(y.data() + i, sum, sizeof sum);
+    std::memcpy(y.data() + i, &sum0, sizeof sum0);
+    std::memcpy(y.data() + i + 4, &sum1, sizeof sum1);
+    std::memcpy(y.data() + i + 8, &sum2, sizeof sum2);
+    std::memcpy(y.data() + i + 12, &sum3, sizeof sum3);
   }
   for (; i < end; ++i) {
     double sum = pair_weights[0] * data[i];
