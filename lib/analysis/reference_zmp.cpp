@@ -5,12 +5,29 @@
 #include <span>
 #include <vector>
 
+#include "analysis/vector_clones.h"
 #include "zmpkit/core/assert.h"
 
 namespace zmpkit {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The sums are never the inputs (__restrict): the compiler then vectorises the loop without
+// checking nine pointers against each other at run time, which it gives up on.
+ZMPKIT_VECTOR_CLONES void AddPointMassTo(std::size_t n, double* __restrict vertical, double* __restrict x,
+                                         double* __restrict y, double m, const double* __restrict px,
+                                         const double* __restrict py, const double* __restrict pz,
+                                         const double* __restrict ax, const double* __restrict ay,
+                                         const double* __restrict az, double z_plane, double g) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const double w = m * (az[k] + g);
+    const double height = pz[k] - z_plane;
+    vertical[k] += w;
+    x[k] += w * px[k] - m * ax[k] * height;
+    y[k] += w * py[k] - m * ay[k] * height;
+  }
+}
 
 // Σ m(z̈ + g) and the two numerators of Eq.4, summed link by link over whole series.
 struct ZmpSums {
@@ -19,13 +36,7 @@ struct ZmpSums {
 
   void AddPointMass(double m, const double* px, const double* py, const double* pz, const double* ax,
                     const double* ay, const double* az, double z_plane, double g) {
-    for (std::size_t k = 0; k < vertical.size(); ++k) {
-      const double w = m * (az[k] + g);
-      const double height = pz[k] - z_plane;
-      vertical[k] += w;
-      x[k] += w * px[k] - m * ax[k] * height;
-      y[k] += w * py[k] - m * ay[k] * height;
-    }
+    AddPointMassTo(vertical.size(), vertical.data(), x.data(), y.data(), m, px, py, pz, ax, ay, az, z_plane, g);
   }
   void AddSpinRate(const double* rate_x, const double* rate_y) {
     for (std::size_t k = 0; k < vertical.size(); ++k) {
