@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include <Eigen/QR>
@@ -51,25 +52,65 @@ double PolynomialDerivative(const Eigen::VectorXd& coefficients, int derivative,
 }
 
 // The interior outputs y[i] = w[0] x[i] + sum_j w[j] (x[i+j] ± x[i-j]) (- when Odd), j = 1..half,
-// for every i with a full window. Made a block of outputs at a time, tap by tap: one sum per
-// output would be a chain of dependent adds; across a block they run side by side (vectorised).
+// for every i with a full window. Sixteen outputs at a time, tap by tap, their sums held in four
+// vector registers: one sum per output would be a chain of dependent adds; across a block they
+// run side by side. Each output still adds its terms in the order of j.
 template <bool Odd>
 ZMPKIT_VECTOR_CLONES void ConvolveCentred(std::span<const double> x, std::span<const double> pair_weights,
                                           std::span<double> y) {
   const std::size_t half = pair_weights.size() - 1;
-  constexpr std::size_t kBlock = 128;
-  double sums[kBlock];
-  for (std::size_t begin = half; begin + half < x.size(); begin += kBlock) {
-    const std::size_t count = std::min(kBlock, x.size() - half - begin);
-    const double* const centre = x.data() + begin;
-    for (std::size_t i = 0; i < count; ++i) sums[i] = pair_weights[0] * centre[i];
+  if (x.size() < 2 * half + 1) return;
+  const std::size_t end = x.size() - half;  // outputs [half, end)
+  const double* const data = x.data();
+  std::size_t i = half;
+  for (; i + 16 <= end; i += 16) {
+    // Four named sums rather than an array, which GCC keeps in memory.
+    const double w0 = pair_weights[0];
+    const Double4 centre_weight = {w0, w0, w0, w0};
+    Double4 sum0, sum1, sum2, sum3;
+    Load4(sum0, data + i);
+    Load4(sum1, data + i + 4);
+    Load4(sum2, data + i + 8);
+    Load4(sum3, data + i + 12);
+    sum0 *= centre_weight;
+    sum1 *= centre_weight;
+    sum2 *= centre_weight;
+    sum3 *= centre_weight;
     for (std::size_t j = 1; j <= half; ++j) {
-      const double w = pair_weights[j];
-      const double* const after = centre + j;
-      const double* const before = centre - j;
-      for (std::size_t i = 0; i < count; ++i) sums[i] += w * (Odd ? after[i] - before[i] : after[i] + before[i]);
+      const double wj = pair_weights[j];
+      const Double4 w = {wj, wj, wj, wj};
+      Double4 after0, after1, after2, after3, before0, before1, before2, before3;
+      Load4(after0, data + i + j);
+      Load4(after1, data + i + 4 + j);
+      Load4(after2, data + i + 8 + j);
+      Load4(after3, data + i + 12 + j);
+      Load4(before0, data + i - j);
+      Load4(before1, data + i + 4 - j);
+      Load4(before2, data + i + 8 - j);
+      Load4(before3, data + i + 12 - j);
+      if constexpr (Odd) {
+        sum0 += w * (after0 - before0);
+        sum1 += w * (after1 - before1);
+        sum2 += w * (after2 - before2);
+        sum3 += w * (after3 - before3);
+      } else {
+        sum0 += w * (after0 + before0);
+        sum1 += w * (after1 + before1);
+        sum2 += w * (after2 + before2);
+        sum3 += w * (after3 + before3);
+      }
     }
-    std::copy_n(sums, count, y.begin() + static_cast<std::ptrdiff_t>(begin));
+    std::memcpy(y.data() + i, &sum0, sizeof sum0);
+    std::memcpy(y.data() + i + 4, &sum1, sizeof sum1);
+    std::memcpy(y.data() + i + 8, &sum2, sizeof sum2);
+    std::memcpy(y.data() + i + 12, &sum3, sizeof sum3);
+  }
+  for (; i < end; ++i) {
+    double sum = pair_weights[0] * data[i];
+    for (std::size_t j = 1; j <= half; ++j) {
+      sum += pair_weights[j] * (Odd ? data[i + j] - data[i - j] : data[i + j] + data[i - j]);
+    }
+    y[i] = sum;
   }
 }
 
