@@ -1,5 +1,6 @@
 // The figure set of one trial, built and rendered in memory to every format `zmpkit figures` writes:
-// BuildFigureSet, then RenderToBytes of each figure as PNG at the CLI's default 300 dpi, PDF and SVG.
+// BuildFigureSet, then RenderToBytes of each figure as PNG at the CLI's default 300 dpi, PDF and SVG,
+// and for the sample trial Fig.1 (the robot in 3-D) the same way.
 // Target (issue #6): the whole set in <= 0.5 s. The analysis is made once, outside the timing; files
 // are not written (RenderToBytes), so the disk does not count. Run:
 //   build/release/bench/figures_bench --benchmark_counters_tabular=true
@@ -23,6 +24,7 @@
 #include "zmpkit/model/loader.h"
 #include "zmpkit/render/cairo_renderer.h"
 #include "zmpkit/render/figures.h"
+#include "zmpkit/render/robot_figure.h"
 
 namespace {
 
@@ -35,13 +37,35 @@ std::optional<zmpkit::ZmpAnalysis> AnalyzeTrial(const zmpkit::Trial& trial) {
   return zmpkit::Analyze(trial, zmpkit::AnalysisOptions{}, sink, trial.name());
 }
 
-void RenderSet(benchmark::State& state, const zmpkit::ZmpAnalysis& analysis) {
+// Fig.1 as `zmpkit figures` makes it: the robot rendered once at 300 dpi (the PNG's default and the
+// vector formats' image resolution), then drawn in every format. Returns the bytes written, or 0.
+std::size_t RenderFig1(const zmpkit::Trial& trial, const zmpkit::ZmpAnalysis& analysis,
+                       const zmpkit::render::RenderOptions& options) {
+  zmpkit::CollectingSink sink;
+  const std::optional<zmpkit::render::RobotSceneBuilder> builder =
+      zmpkit::render::RobotSceneBuilder::Create(trial, analysis, sink, trial.name());
+  if (!builder) return 0;
+  std::string reason;
+  const std::optional<zmpkit::render::FigureWithData> figure = zmpkit::render::BuildRobotModelFigure(
+      *builder, analysis, {}, options, zmpkit::render::RobotFigureImageDpi(ImageFormat::kPng, options), reason);
+  if (!figure) return 0;
+  std::size_t bytes = 0;
+  for (const ImageFormat format : {ImageFormat::kPng, ImageFormat::kPdf, ImageFormat::kSvg}) {
+    const std::string file = zmpkit::render::RenderToBytes(figure->figure, format, options);
+    if (file.empty()) return 0;
+    bytes += file.size();
+  }
+  return bytes;
+}
+
+void RenderSet(benchmark::State& state, const zmpkit::ZmpAnalysis& analysis, const zmpkit::Trial* trial) {
   zmpkit::render::RenderOptions options;
   options.dpi = kCliDefaultDpi;
   std::size_t figures = 0, png = 0, pdf = 0, svg = 0, largest_vector = 0;
   // Where the time goes, summed over the iterations: building the set, and rendering each format.
   using Clock = std::chrono::steady_clock;
-  double build_s = 0.0, format_s[3] = {0.0, 0.0, 0.0};
+  double build_s = 0.0, format_s[3] = {0.0, 0.0, 0.0}, fig1_s = 0.0;
+  std::size_t fig1_bytes = 0;
   const auto seconds_since = [](Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
   };
@@ -65,12 +89,23 @@ void RenderSet(benchmark::State& state, const zmpkit::ZmpAnalysis& analysis) {
         benchmark::DoNotOptimize(bytes.data());
       }
     }
+    if (trial != nullptr) {
+      const Clock::time_point fig1_start = Clock::now();
+      fig1_bytes = RenderFig1(*trial, analysis, options);
+      fig1_s += seconds_since(fig1_start);
+      if (fig1_bytes == 0) {
+        state.SkipWithError("cannot render fig1_robot_model");
+        return;
+      }
+      figures = set.figures.size() + 1;
+    }
   }
   const double per_iteration_ms = 1e3 / static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
   state.counters["build_ms"] = build_s * per_iteration_ms;
   state.counters["png_ms"] = format_s[static_cast<int>(ImageFormat::kPng)] * per_iteration_ms;
   state.counters["pdf_ms"] = format_s[static_cast<int>(ImageFormat::kPdf)] * per_iteration_ms;
   state.counters["svg_ms"] = format_s[static_cast<int>(ImageFormat::kSvg)] * per_iteration_ms;
+  if (trial != nullptr) state.counters["fig1_ms"] = fig1_s * per_iteration_ms;
   state.counters["samples"] = static_cast<double>(analysis.t.size());
   state.counters["figures"] = static_cast<double>(figures);
   state.counters["png_kB"] = static_cast<double>(png) / 1e3;
@@ -87,7 +122,7 @@ void BenchSampleTrial(benchmark::State& state, const std::filesystem::path& path
     state.SkipWithError(("cannot import and analyse " + path.string()).c_str());
     return;
   }
-  RenderSet(state, *analysis);
+  RenderSet(state, *analysis, &imported->trial);
 }
 
 void BenchLongTrial(benchmark::State& state, const std::filesystem::path& model_path) {
@@ -104,7 +139,7 @@ void BenchLongTrial(benchmark::State& state, const std::filesystem::path& model_
     state.SkipWithError("cannot build or analyse the 60 s trial");
     return;
   }
-  RenderSet(state, *analysis);
+  RenderSet(state, *analysis, nullptr);  // its robot is the shared model's: Fig.1 is timed on the sample
 }
 
 }  // namespace

@@ -75,7 +75,7 @@ void WriteWalkVideo(benchmark::State& state, VideoLayout layout, const std::stri
 // Drawing alone, the same frames.
 void DrawWalkFrames(benchmark::State& state, VideoLayout layout) {
   const Sample& walk = Walk();
-  const VideoOptions options = Options(layout, "veryfast");
+  const VideoOptions options = Options(layout, "ultrafast");
   CollectingSink sink;
   std::unique_ptr<VideoFrameRenderer> renderer = VideoFrameRenderer::Create(walk.trial, walk.analysis, options, sink, "walk");
   std::string error;
@@ -99,7 +99,8 @@ void DrawWalkFrames(benchmark::State& state, VideoLayout layout) {
 BENCHMARK_CAPTURE(WriteWalkVideo, top_ultrafast, VideoLayout::kTopView, "ultrafast")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(WriteWalkVideo, top_superfast, VideoLayout::kTopView, "superfast")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(WriteWalkVideo, top_veryfast, VideoLayout::kTopView, "veryfast")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(WriteWalkVideo, plots_superfast, VideoLayout::kPlots, "superfast")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(WriteWalkVideo, plots_ultrafast, VideoLayout::kPlots, "ultrafast")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(WriteWalkVideo, composite_ultrafast, VideoLayout::kComposite, "ultrafast")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(WriteWalkVideo, composite_superfast, VideoLayout::kComposite, "superfast")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(WriteWalkVideo, composite_veryfast, VideoLayout::kComposite, "veryfast")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(DrawWalkFrames, top, VideoLayout::kTopView)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -16,6 +16,7 @@ packages=(
   libyaml-cpp-dev                               # trial manifests
   libfast-float-dev                             # fast number parsing in the importers
   libcairo2-dev fonts-dejavu-core               # figures: 2-D vector graphics with real fonts (PNG, PDF, SVG)
+  libpng-dev                                    # PNGs written fast (zlib level 3, one filter)
   poppler-utils                                 # tests: pdffonts checks the figures' PDFs embed no Type 3 font
   libosmesa6-dev                                # the robot in 3D, rendered offscreen (OSMesa)
   libavcodec-dev libavformat-dev libavutil-dev  # H.264 MP4 video (FFmpeg's libraries, libx264)

@@ -10,6 +10,8 @@ pkg_check_modules(ffmpeg REQUIRED IMPORTED_TARGET libavcodec libavformat libavut
 # compare images in the tests. Debian ships OpenCV's CMake package only with the whole of
 # libopencv-dev, so the two libraries are found by hand (cmake/ZmpkitOpenCV.cmake).
 include(${PROJECT_SOURCE_DIR}/cmake/ZmpkitOpenCV.cmake)
+# libpng (libpng-dev): PNGs written with settings made for speed (png_encoder.h).
+pkg_check_modules(libpng REQUIRED IMPORTED_TARGET libpng)
 # OSMesa (libosmesa6-dev): Mesa's offscreen OpenGL (llvmpipe), the 3-D renderer's only GL.
 pkg_check_modules(osmesa REQUIRED IMPORTED_TARGET osmesa)
 
@@ -40,6 +42,8 @@ target_sources(zmpkit_render PRIVATE
   text.cpp
   ticks.cpp
   draw_figure.cpp
+  png_encoder.cpp
+  svg_compact.cpp
   # the video: frames at instants (frame_scenes), drawn into one surface, encoded to H.264
   frame_scenes.cpp
   video.cpp
@@ -64,4 +68,4 @@ set_source_files_properties(yuv_convert.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_
 target_include_directories(zmpkit_render PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # render/... private headers
 find_package(Threads REQUIRED)
 target_link_libraries(zmpkit_render PUBLIC zmpkit::core PRIVATE Threads::Threads PkgConfig::cairo PkgConfig::ffmpeg
-  PkgConfig::osmesa zmpkit::opencv)
+  PkgConfig::osmesa PkgConfig::libpng zmpkit::opencv)

@@ -15,6 +15,8 @@
 #include "render/file_output.h"
 #include "render/layout.h"
 #include "render/painter.h"
+#include "render/png_encoder.h"
+#include "render/svg_compact.h"
 #include "render/text.h"
 
 namespace zmpkit::render {
@@ -104,7 +106,7 @@ Rendered DrawVector(const Figure& figure, ImageFormat format, const RenderOption
   cairo_surface_destroy(surface);
   if (out.error.empty() && status != CAIRO_STATUS_SUCCESS) out.error = cairo_status_to_string(status);
   if (!out.error.empty()) out.bytes.clear();
-  if (format == ImageFormat::kSvg) out.bytes = RenumberSurfaceIds(out.bytes);
+  if (format == ImageFormat::kSvg) out.bytes = RoundSvgPathNumbers(RenumberSurfaceIds(out.bytes), 2);
   return out;
 }
 
@@ -115,9 +117,9 @@ Rendered DrawBytes(const Figure& figure, ImageFormat format, const RenderOptions
   if (format != ImageFormat::kPng) return DrawVector(figure, format, options);
   cairo_surface_t* surface = PaintRaster(figure, options, out.error);
   if (surface == nullptr) return out;
-  const cairo_status_t status = cairo_surface_write_to_png_stream(surface, AppendToString, &out.bytes);
+  out.bytes = EncodePng(surface);
   cairo_surface_destroy(surface);
-  if (status != CAIRO_STATUS_SUCCESS) out = {{}, cairo_status_to_string(status)};
+  if (out.bytes.empty()) out.error = "the PNG could not be encoded";
   return out;
 }
 

@@ -9,15 +9,11 @@
 
 #include "render/cairo_image.h"
 #include "render/file_output.h"
+#include "render/png_encoder.h"
 
 namespace zmpkit::render {
 
 namespace {
-
-cairo_status_t AppendToString(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
 
 std::uint8_t Unpremultiply(std::uint32_t channel, std::uint32_t alpha) {
   return static_cast<std::uint8_t>(alpha == 0 ? 0 : (channel * 255 + alpha / 2) / alpha);
@@ -104,10 +100,9 @@ cairo_surface_t* Argb32FromImage(const Image& image) {
 bool WritePng(const Image& image, const std::filesystem::path& path) {
   cairo_surface_t* surface = Argb32FromImage(image);
   if (surface == nullptr) return false;
-  std::string bytes;
-  const cairo_status_t status = cairo_surface_write_to_png_stream(surface, AppendToString, &bytes);
+  const std::string bytes = EncodePng(surface);
   cairo_surface_destroy(surface);
-  return status == CAIRO_STATUS_SUCCESS && WriteFileBytes(path, bytes).empty();
+  return !bytes.empty() && WriteFileBytes(path, bytes).empty();
 }
 
 double Psnr(const Image& a, const Image& b) {

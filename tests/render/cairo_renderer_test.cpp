@@ -2,6 +2,7 @@
 // pieces behind it (clipping, ranges, legend placement, text).
 
 #include "zmpkit/render/cairo_renderer.h"
+#include "render/svg_compact.h"
 
 #include <cairo.h>
 #include <dlfcn.h>
@@ -434,8 +435,9 @@ TEST(CairoRendererTest, FourLongSeriesGiveSmallVectorFiles) {
   const std::string pdf = RenderToBytes(figure, ImageFormat::kPdf, {});
   EXPECT_LT(svg.size(), 400'000u);
   EXPECT_LT(pdf.size(), 400'000u);
-  // Not small for having left the lines out: each is a path of thousands of points in the SVG.
-  EXPECT_GT(std::count(svg.begin(), svg.end(), 'L'), 4 * 2000);
+  // Not small for having left the lines out: each is a path of over a thousand points in the SVG
+  // (the plot is about 400 columns wide at kVectorDecimationDpi, up to 4 points a column).
+  EXPECT_GT(std::count(svg.begin(), svg.end(), 'L'), 4 * 1000);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -854,6 +856,23 @@ TEST(LayoutTest, FittedRangeMakesRoomForTheLegend) {
   figure.panels[0].y_max = 1.0;
   const PanelLayout given = LayOutFigure(figure, 7.0, 300.0 / 72.0, measure).panels[0];
   EXPECT_DOUBLE_EQ(given.map.ranges.y.hi, 1.0);
+}
+
+}  // namespace
+}  // namespace zmpkit::render
+
+namespace zmpkit::render {
+namespace {
+
+TEST(RoundSvgPathNumbersTest, RoundsOnlyNumbersInsidePathData) {
+  const std::string svg =
+      R"(<svg width="84.5pt"><path d="M 12.340000 -0.004 L 3.141592 100 Z" stroke-width="0.123456"/>)"
+      R"(<path d="M1.005,2.999"/></svg>)";
+  EXPECT_EQ(RoundSvgPathNumbers(svg, 2),
+            R"(<svg width="84.5pt"><path d="M 12.34 0 L 3.14 100 Z" stroke-width="0.123456"/>)"
+            R"(<path d="M1,3"/></svg>)");
+  EXPECT_EQ(RoundSvgPathNumbers("no paths", 2), "no paths");
+  EXPECT_EQ(RoundSvgPathNumbers(R"(<path d="M 1.5 2.25)", 1), R"(<path d="M 1.5 2.25)");  // unterminated: kept
 }
 
 }  // namespace

@@ -34,8 +34,10 @@ struct RenderOptions {
   double font_size_pt{7.0};          ///< journal figure text size; titles +1 pt, notes -1 pt
 };
 
-/// Resolution at which series are thinned for vector formats [dpi]: what a print would show.
-inline constexpr double kVectorDecimationDpi = 300.0;
+/// Resolution at which series are thinned for vector formats [dpi]. A column is then 0.17 mm wide,
+/// narrower than the thinnest series line (0.5 pt = 0.18 mm), so the first, lowest, highest and last
+/// sample per column draw what every sample would; 300 dpi drew the same picture at twice the size.
+inline constexpr double kVectorDecimationDpi = 150.0;
 
 /// Why `figure` cannot be drawn with `options` in `format` (a size or resolution that is not
 /// positive and finite, a PNG over cairo's 32767 pixels a side), or empty when it can.
