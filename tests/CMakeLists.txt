@@ -6,7 +6,7 @@ include(GoogleTest)
 set(ZMPKIT_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 get_filename_component(ZMPKIT_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
 
-add_library(zmpkit_test_support STATIC support/test_paths.cpp support/cli_runner.cpp)
+add_library(zmpkit_test_support STATIC support/test_paths.cpp support/cli_runner.cpp support/trial_variants.cpp)
 target_include_directories(zmpkit_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(zmpkit_test_support PUBLIC
   ZMPKIT_TEST_DATA_DIR="${ZMPKIT_TEST_DATA_DIR}"

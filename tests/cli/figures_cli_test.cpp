@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include "support/cli_runner.h"
+#include "support/trial_variants.h"
 #include "support/test_paths.h"
 
 namespace zmpkit {
@@ -52,42 +53,10 @@ std::vector<std::string> Lines(const std::string& text) {
   return lines;
 }
 
-// The walk's manifest in `dir`, reading `csv` (absolute), its robot by absolute path, without the
-// channels whose role is in `drop_roles`. Returns the manifest's path.
 std::string DeriveTrial(const std::string& dir, const fs::path& csv, const std::vector<std::string>& drop_roles) {
-  std::ostringstream out;
-  bool dropping = false;
-  for (const std::string& line : Lines(Read(Walk() / "trial.yaml"))) {
-    if (line.rfind("robot: ", 0) == 0) {
-      out << "robot: " << fs::canonical(Walk() / line.substr(7)).string() << "\n";
-      continue;
-    }
-    if (line == "  - path: trial.csv") {
-      out << "  - path: " << csv.string() << "\n";
-      continue;
-    }
-    // A channel entry starts at "      - role:" and runs over the more deeply indented lines.
-    if (line.rfind("      - ", 0) == 0) {
-      dropping = false;
-      for (const std::string& role : drop_roles) dropping = dropping || line == "      - role: " + role;
-    } else if (line.rfind("        ", 0) != 0) {
-      dropping = false;
-    }
-    if (!dropping) out << line << "\n";
-  }
-  const std::string manifest = dir + "/trial.yaml";
-  std::ofstream(manifest) << out.str();
-  return manifest;
+  return testing::DeriveWalkTrial(dir, csv, drop_roles);
 }
-
-// The walk's CSV cut to its header and the first `samples` rows, in `dir`.
-fs::path CutCsv(const std::string& dir, std::size_t samples) {
-  const std::vector<std::string> lines = Lines(Read(Walk() / "trial.csv"));
-  const fs::path csv = fs::path(dir) / "cut.csv";
-  std::ofstream out(csv);
-  for (std::size_t i = 0; i <= samples && i < lines.size(); ++i) out << lines[i] << "\n";
-  return csv;
-}
+fs::path CutCsv(const std::string& dir, std::size_t samples) { return testing::CutWalkCsv(dir, samples); }
 
 bool NoCrash(const CliRun& run) { return run.exit_code >= 0 && run.exit_code != 70; }
 

@@ -15,6 +15,7 @@
 
 #include "support/cli_runner.h"
 #include "support/test_paths.h"
+#include "support/trial_variants.h"
 #include "zmpkit/io/importer.h"
 
 namespace zmpkit::render {
@@ -251,6 +252,70 @@ TEST(VideoCliTest, BadOptionsAreUsageErrorsAndBadSpansAreInputErrors) {
   EXPECT_EQ(run.exit_code, 4);
   EXPECT_NE(run.err.find("cannot write the video"), std::string::npos) << run.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/a.mp4"));
+}
+
+TEST(VideoCliTest, ATrialWithoutFootSensorsGetsItsVideoWithoutThem) {
+  const std::string dir = testing::FreshTempDir("video_cli_no_sensors");
+  const std::string trial = testing::DeriveWalkTrial(dir, testing::WalkTrial() / "trial.csv", {"foot_force", "foot_moment"});
+  for (const char* layout : {"top", "plots", "composite"}) {
+    const std::string out = fmt::format("{}/{}.mp4", dir, layout);
+    const testing::CliRun run = testing::RunCli(
+        fmt::format("video {} --out {} --layout {} --size 320x180 --window 1 1.5 --quiet", trial, out, layout));
+    ASSERT_EQ(run.exit_code, 0) << layout << ": " << run.err;
+    EXPECT_EQ(Probe(out).at("nb_read_frames"), "16") << layout;
+  }
+}
+
+TEST(VideoCliTest, TrialsOfNoOrOneSampleAreBadInput) {
+  for (const std::size_t samples : {std::size_t{0}, std::size_t{1}}) {
+    const std::string dir = testing::FreshTempDir(fmt::format("video_cli_{}_samples", samples));
+    const std::string trial = testing::DeriveWalkTrial(dir, testing::CutWalkCsv(dir, samples), {});
+    const testing::CliRun run = testing::RunCli(fmt::format("video {} --out {}/a.mp4 --quiet", trial, dir));
+    EXPECT_EQ(run.exit_code, 3) << samples << ": " << run.err;
+    EXPECT_NE(run.err.find("sample"), std::string::npos) << run.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/a.mp4"));
+  }
+}
+
+TEST(VideoCliTest, TheRobotLayoutNeedsACameraPresetItKnows) {
+  const testing::CliRun run = testing::RunCli(fmt::format("video {} --out {}/a.mp4 --camera sideways",
+                                                          testing::WalkTrial().string(),
+                                                          testing::FreshTempDir("video_cli_camera")));
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("camera preset"), std::string::npos) << run.err;
+}
+
+TEST(WriteVideoTest, TheCompositeShowsTheRobotWhereTheSceneSaysAndEqualsItsFrame) {
+  const Sample& walk = Walk();
+  VideoOptions options = SmallTopView();
+  options.layout = VideoLayout::kComposite;
+  options.width = 640;
+  options.height = 360;
+  CollectingSink sink;
+  std::unique_ptr<VideoFrameRenderer> renderer = VideoFrameRenderer::Create(walk.trial, walk.analysis, options, sink, "walk");
+  ASSERT_NE(renderer, nullptr) << (sink.diagnostics().empty() ? "" : Format(sink.diagnostics().front()));
+  std::string error;
+  const std::optional<FrameSchedule> schedule = ScheduleFrames(walk.analysis.t.front(), walk.analysis.t.back(), options, error);
+  ASSERT_TRUE(schedule) << error;
+  const std::string dir = testing::FreshTempDir("video_composite");
+  const std::filesystem::path out = std::filesystem::path(dir) / "composite.mp4";
+  ASSERT_TRUE(WriteVideo(*renderer, *schedule, options, out, sink));
+  EXPECT_EQ(Probe(out).at("nb_read_frames"), "11");
+  const int k = 4;
+  const std::optional<Image> decoded = DecodeFrame(out, k, std::filesystem::path(dir) / "frame4.png");
+  ASSERT_TRUE(decoded);
+  ASSERT_TRUE(renderer->Draw(schedule->TimeOf(k), error)) << error;
+  const Image at_k = renderer->ToImage();
+  EXPECT_GT(Psnr(*decoded, at_k), 35.0);
+  // The robot's half is not the background: the 3-D view drew something there.
+  std::size_t dark = 0;
+  for (int y = at_k.height / 3; y < at_k.height; ++y) {  // below the instant's label
+    for (int x = 0; x < at_k.width / 2; ++x) {
+      const std::uint8_t* p = &at_k.rgba[4 * (static_cast<std::size_t>(y) * at_k.width + x)];
+      if (p[0] < 120 && p[1] < 120 && p[2] < 160) ++dark;
+    }
+  }
+  EXPECT_GT(dark, 1000u) << "the robot (dark blue torso, grey legs, black feet) should cover the left half's middle";
 }
 
 }  // namespace
