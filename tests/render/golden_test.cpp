@@ -40,6 +40,7 @@
 #include "zmpkit/io/importer.h"
 #include "zmpkit/render/cairo_renderer.h"
 #include "zmpkit/render/figures.h"
+#include "zmpkit/render/robot_figure.h"
 
 namespace zmpkit::render {
 namespace {
@@ -75,15 +76,25 @@ bool UpdatingGoldens() {
 
 fs::path GoldenPath(const std::string& name) { return testing::TestData("golden/" + name + ".png"); }
 
-const FigureSet& WalkFigures() {
-  static const FigureSet set = [] {
+struct Walk {
+  Trial trial;
+  ZmpAnalysis analysis;
+};
+
+const Walk& WalkTrial() {
+  static const Walk walk = [] {
     CollectingSink sink;
     std::optional<ImportedTrial> imported = ImportTrial(testing::Samples("trials/walk4-stabilized"), {}, sink);
     if (!imported) throw std::runtime_error("cannot import walk4-stabilized");
     std::optional<ZmpAnalysis> analysis = Analyze(imported->trial, AnalysisOptions{}, sink, "walk4-stabilized");
     if (!analysis) throw std::runtime_error("cannot analyse walk4-stabilized");
-    return BuildFigureSet(*analysis, FigureSetOptions{});
+    return Walk{std::move(imported->trial), std::move(*analysis)};
   }();
+  return walk;
+}
+
+const FigureSet& WalkFigures() {
+  static const FigureSet set = BuildFigureSet(WalkTrial().analysis, FigureSetOptions{});
   return set;
 }
 
@@ -165,6 +176,27 @@ TEST_P(GoldenFigureTest, MatchesItsGolden) {
 
 std::string FigureName(const ::testing::TestParamInfo<std::string>& param) { return param.param; }
 
+// Fig.1, the robot in 3-D (OSMesa's llvmpipe rasterises in software, so its pixels are as fixed on
+// one machine as cairo's), drawn as `zmpkit figures` draws it, at the goldens' resolution.
+TEST(GoldenRobotFigureTest, MatchesItsGolden) {
+  CollectingSink sink;
+  const std::optional<RobotSceneBuilder> builder =
+      RobotSceneBuilder::Create(WalkTrial().trial, WalkTrial().analysis, sink, "walk4-stabilized");
+  ASSERT_TRUE(builder);
+  std::string reason;
+  const std::optional<FigureWithData> figure =
+      BuildRobotModelFigure(*builder, WalkTrial().analysis, {}, GoldenOptions(), kGoldenDpi, reason);
+  ASSERT_TRUE(figure) << reason;
+  const Image actual = RenderToImage(figure->figure, GoldenOptions());
+  ASSERT_FALSE(actual.rgba.empty());
+  if (UpdatingGoldens()) {
+    ASSERT_TRUE(WritePng(actual, GoldenPath(kFig1Name)));
+    std::cout << "updated " << GoldenPath(kFig1Name).string() << "\n";
+    return;
+  }
+  EXPECT_TRUE(MatchesGolden(kFig1Name, actual));
+}
+
 INSTANTIATE_TEST_SUITE_P(WalkFourStabilized, GoldenFigureTest, ::testing::ValuesIn(kFigureNames), FigureName);
 
 TEST(GoldenSetTest, EveryFigureOfTheSetHasAGoldenAndNoGoldenIsStale) {
@@ -178,7 +210,8 @@ TEST(GoldenSetTest, EveryFigureOfTheSetHasAGoldenAndNoGoldenIsStale) {
   for (const fs::directory_entry& entry : fs::directory_iterator(testing::TestData("golden"))) {
     if (entry.path().extension() == ".png") goldens.insert(entry.path().stem().string());
   }
-  EXPECT_EQ(goldens, built) << "tests/data/golden holds a PNG for each figure of the set and nothing else";
+  built.insert(kFig1Name);  // drawn beside the set, from the trial's model (GoldenRobotFigureTest)
+  EXPECT_EQ(goldens, built) << "tests/data/golden holds a PNG for each figure of the set and Fig.1, and nothing else";
 }
 
 // ---------------------------------------------------------------------------------------------
