@@ -41,15 +41,25 @@ VideoOptions Options(VideoLayout layout, const std::string& preset) {
   return options;
 }
 
+struct Prepared {
+  std::unique_ptr<VideoFrameRenderer> renderer;
+  std::optional<FrameSchedule> schedule;
+};
+
+// The walk's frame renderer and the schedule of all its frames.
+Prepared Prepare(const VideoOptions& options, CollectingSink& sink, std::string& error) {
+  const Sample& walk = Walk();
+  Prepared prepared{VideoFrameRenderer::Create(walk.trial, walk.analysis, options, sink, "walk"), std::nullopt};
+  prepared.schedule = ScheduleFrames(walk.analysis.t.front(), walk.analysis.t.back(), options, error);
+  return prepared;
+}
+
 // Every frame of the walk (5.8 s at 30 fps: 176 frames) drawn and written.
 void WriteWalkVideo(benchmark::State& state, VideoLayout layout, const std::string& preset) {
-  const Sample& walk = Walk();
   const VideoOptions options = Options(layout, preset);
   CollectingSink sink;
-  std::unique_ptr<VideoFrameRenderer> renderer = VideoFrameRenderer::Create(walk.trial, walk.analysis, options, sink, "walk");
   std::string error;
-  const std::optional<FrameSchedule> schedule =
-      ScheduleFrames(walk.analysis.t.front(), walk.analysis.t.back(), options, error);
+  auto [renderer, schedule] = Prepare(options, sink, error);
   if (!renderer || !schedule) {
     state.SkipWithError("cannot set up the video");
     return;
@@ -74,13 +84,10 @@ void WriteWalkVideo(benchmark::State& state, VideoLayout layout, const std::stri
 
 // Drawing alone, the same frames.
 void DrawWalkFrames(benchmark::State& state, VideoLayout layout) {
-  const Sample& walk = Walk();
   const VideoOptions options = Options(layout, "ultrafast");
   CollectingSink sink;
-  std::unique_ptr<VideoFrameRenderer> renderer = VideoFrameRenderer::Create(walk.trial, walk.analysis, options, sink, "walk");
   std::string error;
-  const std::optional<FrameSchedule> schedule =
-      ScheduleFrames(walk.analysis.t.front(), walk.analysis.t.back(), options, error);
+  auto [renderer, schedule] = Prepare(options, sink, error);
   if (!renderer || !schedule) {
     state.SkipWithError("cannot set up the video");
     return;

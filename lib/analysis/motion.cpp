@@ -16,36 +16,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// For each model coordinate, the component of the joint-position channel that holds it.
-std::optional<std::vector<int>> MapJointComponents(const RobotModel& model, const Channel* q_channel,
-                                                   DiagnosticSink& sink, const std::string& path) {
-  const std::vector<std::string> names = model.CoordinateNames();
-  std::vector<int> component(names.size(), -1);
-  if (names.empty()) return component;
-  if (q_channel == nullptr) {
-    sink.Error(path, 0, 0, fmt::format("the trial has no joint positions, and the model '{}' has {} joints to place",
-                                       model.name, names.size()));
-    return std::nullopt;
-  }
-  const std::vector<std::string>& logged = q_channel->series.component_names();
-  std::vector<std::string> missing;
-  for (std::size_t j = 0; j < names.size(); ++j) {
-    auto it = std::find(logged.begin(), logged.end(), names[j]);
-    if (it != logged.end()) {
-      component[j] = static_cast<int>(it - logged.begin());
-    } else {
-      missing.push_back(names[j]);
-    }
-  }
-  if (!missing.empty()) {
-    sink.Error(path, 0, 0, fmt::format("{} of the model's {} joints are not in the joint positions: {}; "
-                                       "expected every joint by name",
-                                       missing.size(), names.size(), fmt::join(missing, ", ")));
-    return std::nullopt;
-  }
-  return component;
-}
-
 // Adds or removes whole turns so consecutive angles differ by less than π: a yaw logged in
 // [-π, π] that wraps would otherwise differentiate into a spike.
 void UnwrapAngles(std::span<double> angle) {
@@ -288,6 +258,35 @@ struct MotionBlocks {
 };
 
 }  // namespace
+
+std::optional<std::vector<int>> MapJointComponents(const RobotModel& model, const Channel* q_channel,
+                                                   DiagnosticSink& sink, const std::string& path) {
+  const std::vector<std::string> names = model.CoordinateNames();
+  std::vector<int> component(names.size(), -1);
+  if (names.empty()) return component;
+  if (q_channel == nullptr) {
+    sink.Error(path, 0, 0, fmt::format("the trial has no joint positions, and the model '{}' has {} joints to place",
+                                       model.name, names.size()));
+    return std::nullopt;
+  }
+  const std::vector<std::string>& logged = q_channel->series.component_names();
+  std::vector<std::string> missing;
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    auto it = std::find(logged.begin(), logged.end(), names[j]);
+    if (it != logged.end()) {
+      component[j] = static_cast<int>(it - logged.begin());
+    } else {
+      missing.push_back(names[j]);
+    }
+  }
+  if (!missing.empty()) {
+    sink.Error(path, 0, 0, fmt::format("{} of the model's {} joints are not in the joint positions: {}; "
+                                       "expected every joint by name",
+                                       missing.size(), names.size(), fmt::join(missing, ", ")));
+    return std::nullopt;
+  }
+  return component;
+}
 
 std::vector<std::span<const double>> RowsToRead(const SeriesRows& rows, Eigen::Index first, Eigen::Index count) {
   ZMPKIT_DEMAND(first >= 0 && count >= 0 && first + count <= rows.rows());

@@ -7,39 +7,13 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
+#include "zmpkit/analysis/motion.h"
 #include "zmpkit/core/assert.h"
 
 namespace zmpkit::render {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// For each model coordinate, the component of the joint-position channel holding it (by name,
-// as the analysis matches them); nullopt after an error.
-std::optional<std::vector<int>> MapJoints(const RobotModel& model, const Channel* q_channel, DiagnosticSink& sink,
-                                          const std::string& path) {
-  const std::vector<std::string> names = model.CoordinateNames();
-  std::vector<int> component(names.size(), -1);
-  if (names.empty()) return component;
-  if (q_channel == nullptr) {
-    sink.Error(path, 0, 0, fmt::format("the trial has no joint positions, and the model '{}' has {} joints to place",
-                                       model.name, names.size()));
-    return std::nullopt;
-  }
-  const std::vector<std::string>& logged = q_channel->series.component_names();
-  std::vector<std::string> missing;
-  for (std::size_t j = 0; j < names.size(); ++j) {
-    const auto it = std::find(logged.begin(), logged.end(), names[j]);
-    if (it == logged.end()) missing.push_back(names[j]);
-    else component[j] = static_cast<int>(it - logged.begin());
-  }
-  if (!missing.empty()) {
-    sink.Error(path, 0, 0, fmt::format("{} of the model's {} joints are not in the joint positions: {}",
-                                       missing.size(), names.size(), fmt::join(missing, ", ")));
-    return std::nullopt;
-  }
-  return component;
-}
 
 }  // namespace
 
@@ -60,7 +34,7 @@ std::optional<ConfigurationSeries> ReadConfiguration(const Trial& trial, const R
   const std::size_t n = trial.size();
   const auto N = static_cast<Eigen::Index>(n);
   const Channel* q_channel = trial.Find(Role::kJointPositions);
-  const std::optional<std::vector<int>> component = MapJoints(model, q_channel, sink, path);
+  const std::optional<std::vector<int>> component = MapJointComponents(model, q_channel, sink, path);
   if (!component) return std::nullopt;
 
   ConfigurationSeries series;

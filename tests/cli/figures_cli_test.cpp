@@ -39,19 +39,8 @@ std::string TempDir(const std::string& name) { return testing::FreshTempDir("fig
 
 fs::path Walk() { return testing::Samples("trials/walk4-stabilized"); }
 
-std::string Read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::vector<std::string> Lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
+std::string Read(const fs::path& path) { return testing::ReadWholeFile(path); }
+std::vector<std::string> Lines(const std::string& text) { return testing::SplitLines(text); }
 
 std::string DeriveTrial(const std::string& dir, const fs::path& csv, const std::vector<std::string>& drop_roles) {
   return testing::DeriveWalkTrial(dir, csv, drop_roles);

@@ -134,14 +134,28 @@ VideoOptions SmallTopView() {
   return options;
 }
 
-TEST(WriteVideoTest, FfprobeReadsTheScheduledFramesAndDuration) {
+// The walk's frame renderer and schedule for `options`; either is empty with `error` set.
+struct PreparedVideo {
+  std::unique_ptr<VideoFrameRenderer> renderer;
+  std::optional<FrameSchedule> schedule;
+};
+PreparedVideo PrepareWalkVideo(const VideoOptions& options, CollectingSink& sink, std::string& error) {
   const Sample& walk = Walk();
+  PreparedVideo video{VideoFrameRenderer::Create(walk.trial, walk.analysis, options, sink, "walk"), std::nullopt};
+  if (!video.renderer) {
+    error = sink.diagnostics().empty() ? "no renderer" : Format(sink.diagnostics().front());
+    return video;
+  }
+  video.schedule = ScheduleFrames(walk.analysis.t.front(), walk.analysis.t.back(), options, error);
+  return video;
+}
+
+TEST(WriteVideoTest, FfprobeReadsTheScheduledFramesAndDuration) {
   const VideoOptions options = SmallTopView();
   CollectingSink sink;
-  std::unique_ptr<VideoFrameRenderer> renderer = VideoFrameRenderer::Create(walk.trial, walk.analysis, options, sink, "walk");
-  ASSERT_NE(renderer, nullptr);
   std::string error;
-  const std::optional<FrameSchedule> schedule = ScheduleFrames(walk.analysis.t.front(), walk.analysis.t.back(), options, error);
+  auto [renderer, schedule] = PrepareWalkVideo(options, sink, error);
+  ASSERT_NE(renderer, nullptr) << error;
   ASSERT_TRUE(schedule) << error;
   ASSERT_EQ(schedule->count, 11);
   const std::filesystem::path out = std::filesystem::path(testing::FreshTempDir("video_probe")) / "top.mp4";
@@ -177,13 +191,11 @@ std::optional<Image> DecodeFrame(const std::filesystem::path& video, int k, cons
 }
 
 TEST(WriteVideoTest, AFrameEqualsTheSceneDrawnAtItsInstant) {
-  const Sample& walk = Walk();
   const VideoOptions options = SmallTopView();
   CollectingSink sink;
-  std::unique_ptr<VideoFrameRenderer> renderer = VideoFrameRenderer::Create(walk.trial, walk.analysis, options, sink, "walk");
-  ASSERT_NE(renderer, nullptr);
   std::string error;
-  const std::optional<FrameSchedule> schedule = ScheduleFrames(walk.analysis.t.front(), walk.analysis.t.back(), options, error);
+  auto [renderer, schedule] = PrepareWalkVideo(options, sink, error);
+  ASSERT_NE(renderer, nullptr) << error;
   ASSERT_TRUE(schedule) << error;
   const std::string dir = testing::FreshTempDir("video_frame");
   const std::filesystem::path out = std::filesystem::path(dir) / "top.mp4";
@@ -205,13 +217,12 @@ TEST(WriteVideoTest, AFrameEqualsTheSceneDrawnAtItsInstant) {
 }
 
 TEST(WriteVideoTest, AnUnwritablePathIsAnErrorAndLeavesNoFile) {
-  const Sample& walk = Walk();
   const VideoOptions options = SmallTopView();
   CollectingSink sink;
-  std::unique_ptr<VideoFrameRenderer> renderer = VideoFrameRenderer::Create(walk.trial, walk.analysis, options, sink, "walk");
-  ASSERT_NE(renderer, nullptr);
   std::string error;
-  const std::optional<FrameSchedule> schedule = ScheduleFrames(walk.analysis.t.front(), walk.analysis.t.back(), options, error);
+  auto [renderer, schedule] = PrepareWalkVideo(options, sink, error);
+  ASSERT_NE(renderer, nullptr) << error;
+  ASSERT_TRUE(schedule) << error;
   const std::filesystem::path out = std::filesystem::path(testing::FreshTempDir("video_unwritable")) / "no" / "a.mp4";
   EXPECT_FALSE(WriteVideo(*renderer, *schedule, options, out, sink));
   ASSERT_EQ(sink.error_count(), 1u);
@@ -286,16 +297,14 @@ TEST(VideoCliTest, TheRobotLayoutNeedsACameraPresetItKnows) {
 }
 
 TEST(WriteVideoTest, TheCompositeShowsTheRobotWhereTheSceneSaysAndEqualsItsFrame) {
-  const Sample& walk = Walk();
   VideoOptions options = SmallTopView();
   options.layout = VideoLayout::kComposite;
   options.width = 640;
   options.height = 360;
   CollectingSink sink;
-  std::unique_ptr<VideoFrameRenderer> renderer = VideoFrameRenderer::Create(walk.trial, walk.analysis, options, sink, "walk");
-  ASSERT_NE(renderer, nullptr) << (sink.diagnostics().empty() ? "" : Format(sink.diagnostics().front()));
   std::string error;
-  const std::optional<FrameSchedule> schedule = ScheduleFrames(walk.analysis.t.front(), walk.analysis.t.back(), options, error);
+  auto [renderer, schedule] = PrepareWalkVideo(options, sink, error);
+  ASSERT_NE(renderer, nullptr) << error;
   ASSERT_TRUE(schedule) << error;
   const std::string dir = testing::FreshTempDir("video_composite");
   const std::filesystem::path out = std::filesystem::path(dir) / "composite.mp4";

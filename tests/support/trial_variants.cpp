@@ -6,32 +6,28 @@
 #include "support/test_paths.h"
 
 namespace zmpkit::testing {
-namespace {
-
 namespace fs = std::filesystem;
 
-std::string Read(const fs::path& path) {
+std::string ReadWholeFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
 
-std::vector<std::string> Lines(const std::string& text) {
+std::vector<std::string> SplitLines(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) lines.push_back(line);
   return lines;
 }
 
-}  // namespace
-
 fs::path WalkTrial() { return Samples("trials/walk4-stabilized"); }
 
 std::string DeriveWalkTrial(const std::string& dir, const fs::path& csv, const std::vector<std::string>& drop_roles) {
   std::ostringstream out;
   bool dropping = false;
-  for (const std::string& line : Lines(Read(WalkTrial() / "trial.yaml"))) {
+  for (const std::string& line : SplitLines(ReadWholeFile(WalkTrial() / "trial.yaml"))) {
     if (line.rfind("robot: ", 0) == 0) {
       out << "robot: " << fs::canonical(WalkTrial() / line.substr(7)).string() << "\n";
       continue;
@@ -55,7 +51,7 @@ std::string DeriveWalkTrial(const std::string& dir, const fs::path& csv, const s
 }
 
 fs::path CutWalkCsv(const std::string& dir, std::size_t samples) {
-  const std::vector<std::string> lines = Lines(Read(WalkTrial() / "trial.csv"));
+  const std::vector<std::string> lines = SplitLines(ReadWholeFile(WalkTrial() / "trial.csv"));
   const fs::path csv = fs::path(dir) / "cut.csv";
   std::ofstream out(csv);
   for (std::size_t i = 0; i <= samples && i < lines.size(); ++i) out << lines[i] << "\n";

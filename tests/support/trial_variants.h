@@ -16,6 +16,11 @@ std::string DeriveWalkTrial(const std::string& dir, const std::filesystem::path&
 /// walk4-stabilized's CSV cut to its header and the first `samples` rows, written to `dir`.
 std::filesystem::path CutWalkCsv(const std::string& dir, std::size_t samples);
 
+/// The whole file as bytes (empty when it cannot be read).
+std::string ReadWholeFile(const std::filesystem::path& path);
+/// `text` split at newlines (a last line without one included).
+std::vector<std::string> SplitLines(const std::string& text);
+
 /// walk4-stabilized's folder.
 std::filesystem::path WalkTrial();
 

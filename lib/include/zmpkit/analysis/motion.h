@@ -77,6 +77,12 @@ std::vector<FootGeometry> FindFeet(const Trial& trial, const RobotModel& model);
 /// (the filters and derivatives assume one step; resample on import).
 std::optional<double> UniformStep(const TimeBase& time, DiagnosticSink& sink, const std::string& path);
 
+/// For each model coordinate (q order), the component of the trial's joint-position channel that
+/// holds it, matched by joint name. Errors (no channel while the model has joints, a joint not
+/// logged: all of them named) go to `sink` and give nullopt.
+std::optional<std::vector<int>> MapJointComponents(const RobotModel& model, const Channel* q_channel,
+                                                   DiagnosticSink& sink, const std::string& path);
+
 /// Kinematics over every sample. Errors (no model, a joint of the model not logged, no base pose
 /// for a floating base) go to `sink` and give nullopt; samples with a masked joint or base value
 /// are invalid and NaN, and counted.
