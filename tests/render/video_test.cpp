@@ -265,6 +265,22 @@ TEST(VideoCliTest, BadOptionsAreUsageErrorsAndBadSpansAreInputErrors) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/a.mp4"));
 }
 
+TEST(VideoCliTest, ProgressWithAnEtaGoesToATerminalOnly) {
+  if (std::system("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "no `script` (util-linux) to make a terminal";
+  const std::string dir = testing::FreshTempDir("video_cli_progress");
+  const std::string video =
+      fmt::format("{} video {} --out {}/a.mp4 --layout top --size 320x180 --window 0 1", testing::CliPath().string(),
+                  testing::WalkTrial().string(), dir);
+  // `script` runs the command on a pseudo-terminal and copies what it wrote there (stdout and stderr).
+  const std::string on_terminal = Capture(fmt::format("script -qec \"{}\" /dev/null", video));
+  EXPECT_NE(on_terminal.find("frame 31/31"), std::string::npos) << on_terminal;
+  EXPECT_NE(on_terminal.find("ETA"), std::string::npos) << on_terminal;
+  const testing::CliRun piped = testing::RunCli(
+      fmt::format("video {} --out {}/b.mp4 --layout top --size 320x180 --window 0 1", testing::WalkTrial().string(), dir));
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_EQ(piped.err.find("ETA"), std::string::npos) << "stderr is a file here: no progress line\n" << piped.err;
+}
+
 TEST(VideoCliTest, ATrialWithoutFootSensorsGetsItsVideoWithoutThem) {
   const std::string dir = testing::FreshTempDir("video_cli_no_sensors");
   const std::string trial = testing::DeriveWalkTrial(dir, testing::WalkTrial() / "trial.csv", {"foot_force", "foot_moment"});
