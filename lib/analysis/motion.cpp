@@ -67,16 +67,11 @@ std::optional<BaseSeries> ReadBase(const Trial& trial, const RobotModel& model, 
     return base;
   }
   const std::size_t n = trial.size();
-  const Channel* position = trial.Find(Role::kBasePosition);
-  const Channel* rpy = trial.Find(Role::kBaseRpy);
-  const Channel* quaternion = trial.Find(Role::kBaseQuaternion);
-  if (position == nullptr || (rpy == nullptr && quaternion == nullptr)) {
-    sink.Error(path, 0, 0,
-               fmt::format("the model '{}' has a floating base but the trial has no {}; expected base_position and "
-                           "base_rpy or base_quaternion (or the trial setting fixed_base)",
-                           model.name, position == nullptr ? "base position" : "base orientation"));
-    return std::nullopt;
-  }
+  const std::optional<BaseChannels> channels = FindBaseChannels(trial, model, sink, path);
+  if (!channels) return std::nullopt;
+  const Channel* position = channels->position;
+  const Channel* rpy = channels->rpy;
+  const Channel* quaternion = channels->quaternion;
   base.p.resize(3, static_cast<Eigen::Index>(n));
   base.rpy.resize(3, static_cast<Eigen::Index>(n));
   for (std::size_t k = 0; k < n; ++k) {
@@ -258,6 +253,20 @@ struct MotionBlocks {
 };
 
 }  // namespace
+
+std::optional<BaseChannels> FindBaseChannels(const Trial& trial, const RobotModel& model, DiagnosticSink& sink,
+                                             const std::string& path) {
+  BaseChannels channels{trial.Find(Role::kBasePosition), trial.Find(Role::kBaseRpy), nullptr};
+  if (channels.rpy == nullptr) channels.quaternion = trial.Find(Role::kBaseQuaternion);
+  if (channels.position == nullptr || (channels.rpy == nullptr && channels.quaternion == nullptr)) {
+    sink.Error(path, 0, 0,
+               fmt::format("the model '{}' has a floating base but the trial has no {}; expected base_position and "
+                           "base_rpy or base_quaternion (or the trial setting fixed_base)",
+                           model.name, channels.position == nullptr ? "base position" : "base orientation"));
+    return std::nullopt;
+  }
+  return channels;
+}
 
 std::optional<std::vector<int>> MapJointComponents(const RobotModel& model, const Channel* q_channel,
                                                    DiagnosticSink& sink, const std::string& path) {

@@ -52,16 +52,11 @@ std::optional<ConfigurationSeries> ReadConfiguration(const Trial& trial, const R
 
   series.fixed_base = trial.settings().fixed_base || !model.floating_base();
   if (series.fixed_base) return series;
-  const Channel* position = trial.Find(Role::kBasePosition);
-  const Channel* rpy = trial.Find(Role::kBaseRpy);
-  const Channel* quaternion = trial.Find(Role::kBaseQuaternion);
-  if (position == nullptr || (rpy == nullptr && quaternion == nullptr)) {
-    sink.Error(path, 0, 0,
-               fmt::format("the model '{}' has a floating base but the trial has no {}; expected base_position and "
-                           "base_rpy or base_quaternion (or the trial setting fixed_base)",
-                           model.name, position == nullptr ? "base position" : "base orientation"));
-    return std::nullopt;
-  }
+  const std::optional<BaseChannels> channels = FindBaseChannels(trial, model, sink, path);
+  if (!channels) return std::nullopt;
+  const Channel* position = channels->position;
+  const Channel* rpy = channels->rpy;
+  const Channel* quaternion = channels->quaternion;
   series.p_WB.resize(3, N);
   series.quat_WB.resize(4, N);
   Eigen::Quaterniond previous(kNaN, kNaN, kNaN, kNaN);

@@ -83,6 +83,18 @@ std::optional<double> UniformStep(const TimeBase& time, DiagnosticSink& sink, co
 std::optional<std::vector<int>> MapJointComponents(const RobotModel& model, const Channel* q_channel,
                                                    DiagnosticSink& sink, const std::string& path);
 
+/// The channels that give a floating base's pose: the position and an orientation (roll-pitch-yaw
+/// preferred, else a quaternion; the other is nullptr).
+struct BaseChannels {
+  const Channel* position{nullptr};
+  const Channel* rpy{nullptr};
+  const Channel* quaternion{nullptr};
+};
+/// The base channels of `trial` for a model with a floating base; when the position or every
+/// orientation is missing, an error naming what is missing goes to `sink` and nullopt is returned.
+std::optional<BaseChannels> FindBaseChannels(const Trial& trial, const RobotModel& model, DiagnosticSink& sink,
+                                             const std::string& path);
+
 /// Kinematics over every sample. Errors (no model, a joint of the model not logged, no base pose
 /// for a floating base) go to `sink` and give nullopt; samples with a masked joint or base value
 /// are invalid and NaN, and counted.
