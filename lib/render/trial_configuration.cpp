@@ -9,6 +9,7 @@
 
 #include "zmpkit/analysis/motion.h"
 #include "zmpkit/core/assert.h"
+#include "zmpkit/render/frame_scenes.h"
 
 namespace zmpkit::render {
 namespace {
@@ -19,14 +20,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 Bracket BracketTime(std::span<const double> t, double time) {
   ZMPKIT_DEMAND(!t.empty() && !std::isnan(time));
-  if (time <= t.front()) return {0, 0, 0.0};
-  if (time >= t.back()) return {t.size() - 1, t.size() - 1, 0.0};
-  // t[k1 - 1] <= time < t[k1]
-  const auto k1 = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin());
-  const std::size_t k0 = k1 - 1;
-  const double a = (time - t[k0]) / (t[k1] - t[k0]);
-  if (a <= 0.0) return {k0, k0, 0.0};
-  return {k0, k1, a};
+  // The frames' own locator (frame_scenes.h), so the 3-D view and the 2-D frames agree on an instant.
+  const SampleInstant at = LocateInstant(t, time);
+  if (at.alpha == 0.0) return {at.k, at.k, 0.0};
+  return {at.k, at.k + 1, at.alpha};
 }
 
 std::optional<ConfigurationSeries> ReadConfiguration(const Trial& trial, const RobotModel& model,

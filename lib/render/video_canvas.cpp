@@ -37,6 +37,20 @@ struct Region {
   int x, y, width, height;
 };
 
+// What a 2-D region's frames show: the video's span and settings at the region's size.
+FrameSceneOptions SceneOptions(const Region& where, const VideoOptions& options) {
+  FrameSceneOptions scene;
+  scene.width_px = where.width;
+  scene.height_px = where.height;
+  scene.dpi = RegionDpi(where.height);
+  scene.t_begin = options.t_begin;
+  scene.t_end = options.t_end;
+  scene.history_s = options.history_s;
+  scene.plot_span_s = options.plot_span_s;
+  scene.time_in_title = options.layout != VideoLayout::kComposite;  // the robot's corner shows it
+  return scene;
+}
+
 std::vector<Region> Regions(VideoLayout layout, int width, int height) {
   const int left = width / 2, right = width - left, top = height / 2, bottom = height - top;
   switch (layout) {
@@ -81,16 +95,7 @@ class VideoCanvas final : public VideoFrameRenderer {
 
   bool ok() const { return cairo_surface_status(surface_) == CAIRO_STATUS_SUCCESS; }
 
-  void AddFigureRegion(const Region& where, const ZmpAnalysis& analysis, const VideoOptions& options) {
-    FrameSceneOptions scene;
-    scene.width_px = where.width;
-    scene.height_px = where.height;
-    scene.dpi = RegionDpi(where.height);
-    scene.t_begin = options.t_begin;
-    scene.t_end = options.t_end;
-    scene.history_s = options.history_s;
-    scene.plot_span_s = options.plot_span_s;
-    scene.time_in_title = options.layout != VideoLayout::kComposite;  // the robot's corner shows it
+  void AddFigureRegion(const Region& where, const ZmpAnalysis& analysis, const FrameSceneOptions& scene) {
     RenderOptions render;
     render.dpi = scene.dpi;
     render.font_size_pt = kVideoFontPt;
@@ -182,15 +187,9 @@ std::unique_ptr<VideoFrameRenderer> MakeVideoCanvas(const Trial& trial, const Zm
       canvas->AddRobotRegion(region, std::move(frames));
       continue;
     }
-    FrameSceneOptions probe;
-    probe.width_px = region.width;
-    probe.height_px = region.height;
-    probe.t_begin = options.t_begin;
-    probe.t_end = options.t_end;
-    probe.history_s = options.history_s;
-    probe.plot_span_s = options.plot_span_s;
-    if (error = CheckFrameSceneOptions(analysis, probe); !error.empty()) return nullptr;
-    canvas->AddFigureRegion(region, analysis, options);
+    const FrameSceneOptions scene = SceneOptions(region, options);
+    if (error = CheckFrameSceneOptions(analysis, scene); !error.empty()) return nullptr;
+    canvas->AddFigureRegion(region, analysis, scene);
   }
   return canvas;
 }
