@@ -87,6 +87,6 @@ add_dependencies(figures_cli_test zmpkit_cli)
 
 # render, 3-D: tessellation, camera, the scenes of a trial, the OSMesa renderer against closed
 # forms, Fig.1 in every format
-zmpkit_add_test(render3d_test SOURCES render/scene3d_test.cpp render/offscreen_renderer_test.cpp
+zmpkit_add_test(render3d_test SOURCES render/scene3d_test.cpp render/collada_mesh_test.cpp render/stand_in_shapes_test.cpp render/offscreen_renderer_test.cpp
   render/robot_figure_test.cpp LIBS zmpkit::render)
 target_include_directories(render3d_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/render's private headers

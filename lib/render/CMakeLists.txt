@@ -57,6 +57,8 @@ target_sources(zmpkit_render PRIVATE
   robot_scene.cpp
   tessellate.cpp
   stl_mesh.cpp
+  collada_mesh.cpp
+  stand_in_shapes.cpp
   trial_configuration.cpp
   offscreen_renderer.cpp
   gl_programs.cpp
@@ -68,4 +70,4 @@ set_source_files_properties(yuv_convert.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_
 target_include_directories(zmpkit_render PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # render/... private headers
 find_package(Threads REQUIRED)
 target_link_libraries(zmpkit_render PUBLIC zmpkit::core PRIVATE Threads::Threads PkgConfig::cairo PkgConfig::ffmpeg
-  PkgConfig::osmesa PkgConfig::libpng zmpkit::opencv)
+  PkgConfig::osmesa PkgConfig::libpng zmpkit::opencv tinyxml2::tinyxml2)

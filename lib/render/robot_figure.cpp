@@ -81,9 +81,14 @@ std::optional<FigureWithData> BuildRobotModelFigure(const RobotSceneBuilder& bui
                            "purple: CoM and its vertical projection");
   }
   const RobotSceneStats& stats = builder.stats();
-  if (stats.links_without_shapes + stats.skipped_mesh_files + stats.skipped_bad_shapes > 0) {
-    figure.notes.push_back(fmt::format("not drawn: {} link(s) without a shape, {} mesh file(s), {} bad shape(s)",
-                                       stats.links_without_shapes, stats.skipped_mesh_files, stats.skipped_bad_shapes));
+  if (stats.skipped_mesh_files + stats.skipped_bad_shapes > 0) {
+    figure.notes.push_back(fmt::format("not drawn: {} mesh file(s) not read, {} bad shape(s)", stats.skipped_mesh_files,
+                                       stats.skipped_bad_shapes));
+  }
+  if (stats.links_as_stand_ins > 0) {
+    figure.notes.push_back(fmt::format("{} of {} links drawn as stand-ins (joint spheres, rods, sole plates): no shape "
+                                       "of theirs could be drawn",
+                                       stats.links_as_stand_ins, stats.links));
   }
 
   // The image fills the area the notes leave, at the output's resolution.

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "render/figure_styles.h"
+#include "render/stand_in_shapes.h"
 #include "render/tessellate.h"
 #include "render/trial_configuration.h"
 #include "zmpkit/model/kinematics.h"
@@ -35,6 +36,9 @@ constexpr double kArrowHeadLength = 0.05;
 constexpr double kFitRadius = 0.62;
 // The default force scale makes the robot's weight this share of its height long.
 constexpr double kWeightArrowShare = 0.5;
+
+// Stand-ins (stand_in_shapes.h) in a neutral blue-grey, apart from any model colour.
+constexpr Color kStandInColor{0.55, 0.60, 0.68, 1.0};
 
 Color FromRgba(const Eigen::Vector4d& rgba) { return {rgba(0), rgba(1), rgba(2), rgba(3)}; }
 
@@ -130,47 +134,59 @@ std::optional<RobotSceneBuilder> RobotSceneBuilder::Create(const Trial& trial, c
   impl->unit_cone = std::make_shared<const Mesh3D>(ConeMesh(1.0, 1.0));
   impl->unit_sphere = std::make_shared<const Mesh3D>(SphereMesh(1.0));
 
-  // Shapes: the visuals of each link, or its collision shapes when it has no visual.
+  // Shapes: the visuals of each link; its collision shapes when it has no visual or none of its
+  // visuals could be drawn (mesh files absent); stand-ins when neither gives anything to draw.
   RobotSceneStats& stats = builder.stats_;
   stats.links = model.links.size();
   std::vector<std::string> skipped;
-  for (std::size_t i = 0; i < model.links.size(); ++i) {
-    const Link& link = model.links[i];
-    const std::vector<VisualShape>* shapes = &link.visuals;
-    if (!link.visuals.empty()) {
-      ++stats.links_with_visuals;
-    } else if (!link.collisions.empty()) {
-      ++stats.links_from_collisions;
-      shapes = &link.collisions;
-    } else {
-      ++stats.links_without_shapes;
-      continue;
-    }
-    for (const VisualShape& shape : *shapes) {
+  auto add_shapes = [&](std::size_t i, const std::vector<VisualShape>& shapes) {
+    std::size_t drawn = 0;
+    for (const VisualShape& shape : shapes) {
       std::string why;
       std::optional<Mesh3D> mesh = ShapeMesh(shape, why);
       if (!mesh) {
         if (shape.kind == VisualShape::Kind::kMesh && shape.mesh_vertices.cols() == 0 && !shape.mesh_path.empty()) {
-          ++stats.skipped_mesh_files;  // not STL, or unreadable
+          ++stats.skipped_mesh_files;  // neither STL nor COLLADA, absent or unreadable
         } else {
           ++stats.skipped_bad_shapes;
         }
-        skipped.push_back(fmt::format("{}: {}", link.name, why));
+        skipped.push_back(fmt::format("{}: {}", model.links[i].name, why));
         continue;
       }
       stats.triangles += mesh->triangles();
       ++stats.shapes;
+      ++drawn;
       impl->shapes.push_back(
           {static_cast<int>(i), shape.X_LG, std::make_shared<const Mesh3D>(std::move(*mesh)), FromRgba(shape.rgba)});
+    }
+    return drawn;
+  };
+  const double stand_in_radius = StandInRadius(model);
+  for (std::size_t i = 0; i < model.links.size(); ++i) {
+    const Link& link = model.links[i];
+    if (link.visuals.empty() && link.collisions.empty()) ++stats.links_without_shapes;
+    if (add_shapes(i, link.visuals) > 0) {
+      ++stats.links_with_visuals;
+    } else if (add_shapes(i, link.collisions) > 0) {
+      ++stats.links_from_collisions;
+    } else {
+      ++stats.links_as_stand_ins;
+      for (StandInShape& shape : StandInShapes(model, i, stand_in_radius)) {
+        stats.triangles += shape.mesh.triangles();
+        impl->shapes.push_back({static_cast<int>(i), shape.X_LG, std::make_shared<const Mesh3D>(std::move(shape.mesh)),
+                                kStandInColor});
+      }
     }
   }
   if (!skipped.empty()) {
     sink.Note(path, 0, 0, fmt::format("3-D view: {} shape(s) not drawn ({} mesh file(s) not read): {}", skipped.size(),
                                       stats.skipped_mesh_files, fmt::join(skipped, "; ")));
   }
-  if (stats.links_without_shapes > 0) {
-    sink.Note(path, 0, 0, fmt::format("3-D view: {} of {} links have no visual or collision shape and are not drawn",
-                                      stats.links_without_shapes, stats.links));
+  if (stats.links_as_stand_ins > 0) {
+    sink.Note(path, 0, 0,
+              fmt::format("3-D view: {} of {} links have no shape that could be drawn ({} have none at all): "
+                          "drawn as stand-ins (a sphere on the joint, rods to the child joints, plates on the soles)",
+                          stats.links_as_stand_ins, stats.links, stats.links_without_shapes));
   }
 
   // The first valid sample, and the CoM's ground path over the valid ones.

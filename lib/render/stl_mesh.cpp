@@ -1,7 +1,5 @@
 #include "render/stl_mesh.h"
 
-#include <algorithm>
-#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -25,26 +23,9 @@ float FloatAt(const char* bytes) {
   return value;
 }
 
-std::optional<Mesh3D> FromCorners(const std::vector<Eigen::Vector3d>& corners, const Eigen::Vector3d& scale,
-                                  std::string& why) {
-  const auto n = static_cast<Eigen::Index>(corners.size());
-  Eigen::Matrix3Xd vertices(3, n);
-  Eigen::Matrix3Xi triangles(3, n / 3);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    vertices.col(i) = corners[static_cast<std::size_t>(i)];
-    triangles(i % 3, i / 3) = static_cast<int>(i);
-  }
-  return TriangleMesh(vertices, triangles, scale, why);
-}
-
 }  // namespace
 
-bool IsStlPath(const std::filesystem::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension == ".stl";
-}
+bool IsStlPath(const std::filesystem::path& path) { return LowerCaseExtension(path) == ".stl"; }
 
 std::optional<Mesh3D> ReadStlMesh(const std::filesystem::path& path, const Eigen::Vector3d& scale, std::string& why) {
   std::ifstream in(path, std::ios::binary);
@@ -68,7 +49,7 @@ std::optional<Mesh3D> ReadStlMesh(const std::filesystem::path& path, const Eigen
           corners.emplace_back(FloatAt(v), FloatAt(v + 4), FloatAt(v + 8));
         }
       }
-      std::optional<Mesh3D> mesh = FromCorners(corners, scale, why);
+      std::optional<Mesh3D> mesh = CornerMesh(corners, scale, why);
       if (!mesh) why = fmt::format("{}: {}", path.string(), why);
       return mesh;
     }
@@ -92,7 +73,7 @@ std::optional<Mesh3D> ReadStlMesh(const std::filesystem::path& path, const Eigen
     why = fmt::format("{}: {} vertices, not whole triangles", path.string(), corners.size());
     return std::nullopt;
   }
-  std::optional<Mesh3D> mesh = FromCorners(corners, scale, why);
+  std::optional<Mesh3D> mesh = CornerMesh(corners, scale, why);
   if (!mesh) why = fmt::format("{}: {}", path.string(), why);
   return mesh;
 }

@@ -1,8 +1,10 @@
 #include "render/tessellate.h"
 
+#include "render/collada_mesh.h"
 #include "render/stl_mesh.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 #include <span>
@@ -185,6 +187,25 @@ std::optional<Mesh3D> TriangleMesh(const Eigen::Matrix3Xd& vertices, const Eigen
   return mesh;
 }
 
+std::optional<Mesh3D> CornerMesh(const std::vector<Eigen::Vector3d>& corners, const Eigen::Vector3d& scale,
+                                 std::string& why) {
+  const auto n = static_cast<Eigen::Index>(corners.size());
+  Eigen::Matrix3Xd vertices(3, n);
+  Eigen::Matrix3Xi triangles(3, n / 3);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    vertices.col(i) = corners[static_cast<std::size_t>(i)];
+    triangles(i % 3, i / 3) = static_cast<int>(i);
+  }
+  return TriangleMesh(vertices, triangles, scale, why);
+}
+
+std::string LowerCaseExtension(const std::filesystem::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
 std::optional<Mesh3D> ShapeMesh(const VisualShape& shape, std::string& why) {
   const Eigen::Vector3d& s = shape.size;
   switch (shape.kind) {
@@ -211,6 +232,7 @@ std::optional<Mesh3D> ShapeMesh(const VisualShape& shape, std::string& why) {
       }
       if (shape.mesh_vertices.cols() > 0) return TriangleMesh(shape.mesh_vertices, shape.mesh_triangles, s, why);
       if (!shape.mesh_path.empty() && IsStlPath(shape.mesh_path)) return ReadStlMesh(shape.mesh_path, s, why);
+      if (!shape.mesh_path.empty() && IsColladaPath(shape.mesh_path)) return ReadColladaMesh(shape.mesh_path, s, why);
       why = shape.mesh_path.empty() ? "a mesh without vertices" : "a mesh file not read (" + shape.mesh_path + ")";
       return std::nullopt;
     }

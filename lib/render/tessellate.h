@@ -4,9 +4,11 @@
 // cylinders and capsules about the origin, cylinders and capsules along z), wound counter-
 // clockwise seen from outside, with outward normals.
 
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -36,9 +38,17 @@ Mesh3D ConeMesh(double radius, double height, int slices = kRoundSlices);
 std::optional<Mesh3D> TriangleMesh(const Eigen::Matrix3Xd& vertices, const Eigen::Matrix3Xi& triangles,
                                    const Eigen::Vector3d& scale, std::string& why);
 
+/// Triangles given as consecutive corner triples (a mesh file's faces), scaled by `scale`, each face
+/// flat as TriangleMesh makes them.
+std::optional<Mesh3D> CornerMesh(const std::vector<Eigen::Vector3d>& corners, const Eigen::Vector3d& scale,
+                                 std::string& why);
+
+/// A file's extension in lower case (".stl", ".dae"), for telling mesh formats apart.
+std::string LowerCaseExtension(const std::filesystem::path& path);
+
 /// The mesh of one model shape; nullopt with `why` for a size that is not positive and finite, a
-/// bad inline mesh, a mesh file that cannot be read, or one that is not STL (stl_mesh.h: only STL
-/// files are read).
+/// bad inline mesh, a mesh file that cannot be read, or one that is neither STL (stl_mesh.h) nor
+/// COLLADA (collada_mesh.h).
 std::optional<Mesh3D> ShapeMesh(const VisualShape& shape, std::string& why);
 
 }  // namespace zmpkit::render

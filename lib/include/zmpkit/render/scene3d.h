@@ -168,11 +168,15 @@ struct Scene3DOptions {
 struct RobotSceneStats {
   std::size_t links{0};                  ///< in the model
   std::size_t links_with_visuals{0};
-  std::size_t links_from_collisions{0};  ///< no visual shape: their collision shapes are drawn
-  std::size_t links_without_shapes{0};   ///< neither: nothing is drawn for them
+  /// No visual shape, or none that could be drawn (mesh files absent): their collision shapes are drawn.
+  std::size_t links_from_collisions{0};
+  /// Neither gave a shape to draw: stand-ins are drawn (a sphere on the joint, rods to the child
+  /// joints, plates on the soles), so a robot whose mesh files are missing still shows its posture.
+  std::size_t links_as_stand_ins{0};
+  std::size_t links_without_shapes{0};   ///< of those, the links with no visual or collision shape at all
   std::size_t shapes{0};                 ///< tessellated and drawn
   std::size_t triangles{0};              ///< of the robot's meshes
-  std::size_t skipped_mesh_files{0};     ///< kMesh with only a file (mesh_path) not STL or not readable
+  std::size_t skipped_mesh_files{0};     ///< kMesh with only a file (mesh_path) neither STL nor COLLADA, or unreadable
   std::size_t skipped_bad_shapes{0};     ///< a size not positive and finite, an index out of range
 };
 
