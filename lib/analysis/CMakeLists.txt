@@ -12,6 +12,7 @@ target_sources(zmpkit_core PRIVATE
   polygon.cpp
   metrics.cpp
   # the trial's motion and the two ZMPs
+  sincos.cpp
   motion.cpp
   reference_zmp.cpp
   actual_zmp.cpp
@@ -27,6 +28,6 @@ target_link_libraries(zmpkit_core PRIVATE nlohmann_json::nlohmann_json)
 # model), which leaves the filters' loops over samples scalar. The usual cost model vectorises
 # them across independent outputs; it never reorders a sum (no -ffast-math), so results are the
 # same to the bit.
-set_source_files_properties(butterworth.cpp savitzky_golay.cpp filters.cpp metrics.cpp motion.cpp reference_zmp.cpp
+set_source_files_properties(butterworth.cpp savitzky_golay.cpp filters.cpp metrics.cpp sincos.cpp motion.cpp reference_zmp.cpp
   actual_zmp.cpp polygon.cpp support.cpp spikes.cpp comparisons.cpp
   TARGET_DIRECTORY zmpkit_core PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>")

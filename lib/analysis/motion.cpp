@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/sincos.h"
 #include "zmpkit/core/assert.h"
 #include "zmpkit/core/frames.h"
 #include "zmpkit/model/kinematics.h"
@@ -449,25 +450,25 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   KinematicsData data = MakeKinematicsData(model);
   // One sample per column (no channel when the model has no joints).
   const Eigen::MatrixXd* const q_logged = nq > 0 ? &q_channel->series.values() : nullptr;
-  std::vector<double> q_k(static_cast<std::size_t>(nq));
+  // The block's joint positions, one sample per column, with their cosines and sines computed for
+  // the whole block in one vectorised pass (sincos.h) before the samples' forward kinematics.
+  Eigen::MatrixXd q_block(nq, kBlockSamples), cos_block(nq, kBlockSamples), sin_block(nq, kBlockSamples);
   RigidTransform X_WB = DefaultBasePose(model);
   LinkSpins link_spins(model, motion.links);
   // The rates of the block's samples, one sample per column (read row by row, see ColumnBlock).
   Eigen::MatrixXd rates_block(2 * nq, kBlockSamples);
   // One sample into column j of the blocks; false when the sample is unknown.
   auto sample = [&](Eigen::Index K, Eigen::Index j) {
-    bool known = true;
-    for (Eigen::Index i = 0; i < nq; ++i) {
-      const double value = (*q_logged)((*q_component)[static_cast<std::size_t>(i)], K);
-      q_k[static_cast<std::size_t>(i)] = value;
-      known = known && std::isfinite(value);
-    }
+    bool known = q_block.col(j).allFinite();
     if (!base->fixed) {
       known = known && base->p.col(K).allFinite() && base->rpy.col(K).allFinite();
       if (known) X_WB = RigidTransform{RpyToRotation(base->rpy.col(K)), base->p.col(K)};
     }
     if (!known) return false;
-    CalcForwardKinematics(model, X_WB, q_k, data);
+    const auto column = [&](const Eigen::MatrixXd& m) {
+      return std::span<const double>(m.col(j).data(), static_cast<std::size_t>(nq));
+    };
+    CalcForwardKinematics(model, X_WB, column(q_block), column(cos_block), column(sin_block), data);
     for (Eigen::Index b = 0; b < nb; ++b) {
       const auto link = static_cast<std::size_t>(motion.links[static_cast<std::size_t>(b)]);
       blocks.link_coms.col(j).segment<3>(3 * b) = data.p_WLcom[link];
@@ -503,6 +504,11 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
     const Eigen::Index count = std::min(kBlockSamples, N - first);
     rates_block.topLeftCorner(nq, count) = qdot.middleCols(first, count);
     rates_block.bottomLeftCorner(nq, count) = qdot_raw.middleCols(first, count);
+    for (Eigen::Index j = 0; j < count; ++j) {
+      for (Eigen::Index i = 0; i < nq; ++i) q_block(i, j) = (*q_logged)((*q_component)[static_cast<std::size_t>(i)], first + j);
+    }
+    const auto values = static_cast<std::size_t>(nq * count);
+    SinCos({q_block.data(), values}, {sin_block.data(), values}, {cos_block.data(), values});
     for (Eigen::Index j = 0; j < count; ++j) {
       if (sample(first + j, j)) {
         motion.valid[static_cast<std::size_t>(first + j)] = 1;

@@ -1,6 +1,7 @@
 #include "zmpkit/model/kinematics.h"
 
 #include <cmath>
+#include <utility>
 
 #include "zmpkit/core/assert.h"
 
@@ -31,11 +32,9 @@ inline void BlendColumns(Eigen::Matrix3d& R, double c, double s) {
   R.col(B) = c * R.col(B) - s * col_a;
 }
 
-// R ← R · Rot(axis_kind, θ), in place, for an axis-aligned kind.
-inline void RotateAboutLinkAxis(Eigen::Matrix3d& R, signed char kind, double angle) {
-  // sin and cos of the same argument: the compiler fuses them into one sincos call.
-  const double c = std::cos(angle);
-  const double s = kind > 0 ? std::sin(angle) : -std::sin(angle);
+// R ← R · Rot(axis_kind, θ), in place, for an axis-aligned kind, given cos θ and sin θ.
+inline void RotateAboutLinkAxis(Eigen::Matrix3d& R, signed char kind, double c, double sin_angle) {
+  const double s = kind > 0 ? sin_angle : -sin_angle;
   switch (kind > 0 ? kind : -kind) {
     case 1: BlendColumns<1, 2>(R, c, s); break;  // about x: y and z turn
     case 2: BlendColumns<2, 0>(R, c, s); break;  // about y: z and x turn
@@ -63,14 +62,19 @@ KinematicsData MakeKinematicsData(const RobotModel& model) {
                           joint.q_index, joint.type, AxisKind(joint.axis_J), flags});
   }
   data.total_mass = model.TotalMass();
+  data.nq = model.nq();
   return data;
 }
 
-void CalcForwardKinematics(const RobotModel& model, const RigidTransform& X_WB,
-                           std::span<const double> q, KinematicsData& data) {
+namespace {
+
+// The forward pass; trig(i, angle) gives (cos, sin) of coordinate i at angle q[i].
+template <typename Trig>
+void ForwardPass(const RobotModel& model, const RigidTransform& X_WB, std::span<const double> q, Trig trig,
+                 KinematicsData& data) {
   const std::size_t n = model.links.size();
   ZMPKIT_DEMAND_MSG(data.steps.size() == n, "KinematicsData was made for another model");
-  ZMPKIT_DEMAND(q.size() == static_cast<std::size_t>(model.nq()));
+  ZMPKIT_DEMAND(q.size() == static_cast<std::size_t>(data.nq));
   Eigen::Vector3d mass_moment = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < n; ++i) {
     const KinematicsData::LinkStep& step = data.steps[i];
@@ -87,9 +91,11 @@ void CalcForwardKinematics(const RobotModel& model, const RigidTransform& X_WB,
         X_WL.R = X_WP.R;
       }
       if (step.type == JointType::kRevolute) {
-        const double angle = q[static_cast<std::size_t>(step.q_index)];
+        const auto index = static_cast<std::size_t>(step.q_index);
+        const double angle = q[index];
         if (step.axis_kind != 0) {
-          RotateAboutLinkAxis(X_WL.R, step.axis_kind, angle);
+          const auto [c, s] = trig(index, angle);
+          RotateAboutLinkAxis(X_WL.R, step.axis_kind, c, s);
         } else {
           X_WL.R = X_WL.R * AxisAngleToRotation(step.axis_J, angle);
         }
@@ -104,6 +110,21 @@ void CalcForwardKinematics(const RobotModel& model, const RigidTransform& X_WB,
   }
   data.p_WCom = data.total_mass > 0 ? Eigen::Vector3d(mass_moment / data.total_mass)
                                     : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+}
+
+}  // namespace
+
+void CalcForwardKinematics(const RobotModel& model, const RigidTransform& X_WB, std::span<const double> q,
+                           KinematicsData& data) {
+  // sin and cos of the same argument: the compiler fuses them into one sincos call.
+  ForwardPass(model, X_WB, q, [](std::size_t, double angle) { return std::pair{std::cos(angle), std::sin(angle)}; },
+              data);
+}
+
+void CalcForwardKinematics(const RobotModel& model, const RigidTransform& X_WB, std::span<const double> q,
+                           std::span<const double> cos_q, std::span<const double> sin_q, KinematicsData& data) {
+  ZMPKIT_DEMAND(cos_q.size() == q.size() && sin_q.size() == q.size());
+  ForwardPass(model, X_WB, q, [&](std::size_t i, double) { return std::pair{cos_q[i], sin_q[i]}; }, data);
 }
 
 void CalcLinkVelocities(const RobotModel& model, const GeneralizedVelocity& velocity,

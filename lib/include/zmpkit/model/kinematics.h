@@ -41,6 +41,7 @@ struct KinematicsData {
     unsigned char flags;    ///< which of X_PJ's rotation and X_JL are not identity
   };
   std::vector<LinkStep> steps;
+  int nq{0};  ///< the model's, kept so the forward pass checks q without counting the joints again
 };
 
 KinematicsData MakeKinematicsData(const RobotModel& model);
@@ -51,6 +52,13 @@ KinematicsData MakeKinematicsData(const RobotModel& model);
 /// @pre data was made for this model.
 void CalcForwardKinematics(const RobotModel& model, const RigidTransform& X_WB,
                            std::span<const double> q, KinematicsData& data);
+
+/// The same with the joints' cosines and sines given (cos_q[i] = cos(q[i]), sin_q[i] = sin(q[i])),
+/// for a caller that computes them for many samples at once (lib/analysis: a block of samples in
+/// one vectorised pass). Joints about a general axis (not ±x, ±y, ±z) use q itself.
+/// @pre as above; cos_q and sin_q are as long as q.
+void CalcForwardKinematics(const RobotModel& model, const RigidTransform& X_WB, std::span<const double> q,
+                           std::span<const double> cos_q, std::span<const double> sin_q, KinematicsData& data);
 
 /// Base and joint velocities: the base's origin velocity and angular velocity in world, and qdot
 /// in q order.
