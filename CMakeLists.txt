@@ -26,6 +26,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 add_subdirectory(lib)
+add_subdirectory(viewer)  # zmpkit view (issue #7): linked by the cli
 add_subdirectory(cli)
 add_subdirectory(samples)
 

@@ -34,3 +34,8 @@ target_compile_definitions(figures_bench PRIVATE
 add_executable(render3d_bench render3d_bench.cpp)
 target_link_libraries(render3d_bench PRIVATE zmpkit::render benchmark::benchmark)
 target_compile_definitions(render3d_bench PRIVATE ZMPKIT_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+
+# Viewer: seeking to random samples and redrawing the whole 1280x720 viewer frame (issue #7).
+add_executable(viewer_bench viewer_bench.cpp)
+target_link_libraries(viewer_bench PRIVATE zmpkit_viewer benchmark::benchmark)
+target_compile_definitions(viewer_bench PRIVATE ZMPKIT_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

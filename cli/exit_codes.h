@@ -14,6 +14,7 @@ enum ExitCode : int {
   kUsage = 2,              ///< bad command line
   kBadInput = 3,           ///< an input could not be read or is invalid
   kOutputFailed = 4,       ///< an output could not be written
+  kNoDisplay = 5,          ///< `zmpkit view`: no X display for the window (the headless --out needs none)
   kInternalError = 70,     ///< a bug in zmpkit (EX_SOFTWARE)
 };
 

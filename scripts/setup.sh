@@ -24,6 +24,8 @@ packages=(
   ffmpeg                                        # tests: ffprobe checks the videos' frame count and duration
   libgtest-dev libgmock-dev libbenchmark-dev    # tests and benchmarks
   clang libclang-rt-14-dev                      # libFuzzer targets of the importers (scripts/run-fuzzers.sh)
+  libx11-dev                                    # zmpkit view's window (Xlib; viewer/x11_window.cpp only)
+  xvfb xdotool x11-apps                         # tests: the viewer under a virtual X server, keys typed by xdotool, xwd screenshots
 )
 
 missing=()

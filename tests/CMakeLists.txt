@@ -90,3 +90,13 @@ add_dependencies(figures_cli_test zmpkit_cli)
 zmpkit_add_test(render3d_test SOURCES render/scene3d_test.cpp render/offscreen_renderer_test.cpp
   render/robot_figure_test.cpp LIBS zmpkit::render)
 target_include_directories(render3d_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/render's private headers
+
+# viewer (issue #7): navigation and keys on a hand-made analysis, the frame on the sample walk with
+# masked intervals, `zmpkit view` headless and its errors, and the window under Xvfb driven by
+# xdotool (skipped when xvfb, xdotool or x11-apps are missing)
+zmpkit_add_test(viewer_test SOURCES viewer/navigation_test.cpp viewer/frame_composer_test.cpp viewer/masked_walk.cpp
+  LIBS zmpkit_viewer)
+zmpkit_add_test(view_cli_test SOURCES viewer/view_cli_test.cpp LIBS zmpkit::render)
+add_dependencies(view_cli_test zmpkit_cli)
+zmpkit_add_test(view_xvfb_test SOURCES viewer/xvfb_view_test.cpp viewer/masked_walk.cpp LIBS zmpkit_viewer fmt::fmt)
+add_dependencies(view_xvfb_test zmpkit_cli)

@@ -179,6 +179,13 @@ FrameScenes::FrameScenes(const ZmpAnalysis& analysis, const FrameSceneOptions& o
   plot_y_ = padded(plot_y, kPlotPadFraction * std::max(plot_y.max - plot_y.min, 0.01));
 }
 
+std::pair<double, double> FrameScenes::PlotWindow(double t) const {
+  // The whole span when it is short enough, else a window that scrolls with t.
+  if (t_end_ - t_begin_ <= options_.plot_span_s) return {t_begin_, t_end_};
+  const double w0 = std::clamp(t - options_.plot_span_s / 2, t_begin_, t_end_ - options_.plot_span_s);
+  return {w0, w0 + options_.plot_span_s};
+}
+
 double FrameScenes::width_mm() const { return options_.width_px / options_.dpi * 25.4; }
 double FrameScenes::height_mm() const { return options_.height_px / options_.dpi * 25.4; }
 
@@ -263,12 +270,7 @@ Figure FrameScenes::TopView(double t) const {
 Figure FrameScenes::Plots(double t) const {
   const std::span<const double> time(a_.t);
   const SampleInstant at = LocateInstant(time, t);
-  // The window: the whole span when it is short enough, else one that scrolls with t.
-  double w0 = t_begin_, w1 = t_end_;
-  if (t_end_ - t_begin_ > options_.plot_span_s) {
-    w0 = std::clamp(t - options_.plot_span_s / 2, t_begin_, t_end_ - options_.plot_span_s);
-    w1 = w0 + options_.plot_span_s;
-  }
+  const auto [w0, w1] = PlotWindow(t);
   const auto [first, end] = SamplesWithin(time, w0, w1);
 
   Figure figure;
@@ -311,6 +313,97 @@ Figure FrameScenes::Plots(double t) const {
     }
     panel.vertical_lines.push_back({t, LineStyle{Color{0.8, 0.1, 0.1, 1.0}, 0.8, {}}, ""});
   }
+  return figure;
+}
+
+}  // namespace zmpkit::render
+
+namespace zmpkit::render {
+namespace {
+
+// The bands of the force plot: where a foot's f_z is unknown, and where the analysis flagged a series.
+Color MaskedFill() { return {0.45, 0.45, 0.45, 0.35}; }
+Color SpikeFill() { return {0.85, 0.15, 0.15, 0.15}; }
+
+// Runs of samples in [first, end) where `value` is true, as bands from t[begin] to t[end - 1].
+template <typename Pred>
+void AddRuns(std::span<const double> time, std::size_t first, std::size_t end, Pred value, Color fill,
+             const char* label, Panel& panel) {
+  bool labelled = false;
+  for (std::size_t k = first; k < end;) {
+    if (!value(k)) {
+      ++k;
+      continue;
+    }
+    const std::size_t b = k;
+    while (k < end && value(k)) ++k;
+    // A one-sample run is given a sample's width so it shows.
+    const double x1 = k - 1 > b ? time[k - 1] : (k < time.size() ? time[k] : time[b]);
+    panel.bands.push_back({time[b], x1, fill, labelled ? "" : label});
+    labelled = true;
+  }
+}
+
+}  // namespace
+
+Figure FrameScenes::Forces(double t) const {
+  const std::span<const double> time(a_.t);
+  const SampleInstant at = LocateInstant(time, t);
+  const auto [w0, w1] = PlotWindow(t);
+  const auto [first, end] = SamplesWithin(time, w0, w1);
+
+  Figure figure;
+  figure.name = "forces_frame";
+  figure.title = Title(a_, t, options_.time_in_title, "vertical foot forces");
+  figure.width_mm = width_mm();
+  figure.height_mm = height_mm();
+  Panel& panel = figure.panels.emplace_back();
+  panel.x_label = "time [s]";
+  panel.y_label = "F_z [N]";
+  panel.x_min = w0;
+  panel.x_max = w1;
+  // The value axis is fixed over the whole span, as the ZMP plots' are.
+  const auto [span_first, span_end] = SamplesWithin(time, t_begin_, t_end_);
+  Bounds fz;
+  for (const FootAnalysis& foot : a_.feet) {
+    for (std::size_t k = span_first; k < span_end && k < foot.fz.size(); ++k) fz.Add(foot.fz[k]);
+  }
+  fz.Add(0.0);
+  const double pad = kPlotPadFraction * std::max(fz.max - fz.min, 1.0);
+  panel.y_min = fz.min - pad;
+  panel.y_max = fz.max + pad;
+
+  AddRuns(time, first, end, [this](std::size_t k) { return a_.phase[k] == Phase::kDouble; }, DoubleSupportFill(),
+          "double support", panel);
+  AddRuns(time, first, end,
+          [this](std::size_t k) {
+            return std::any_of(a_.feet.begin(), a_.feet.end(),
+                               [k](const FootAnalysis& foot) { return k < foot.fz.size() && std::isnan(foot.fz[k]); });
+          },
+          MaskedFill(), "F_z masked", panel);
+  std::vector<std::uint8_t> near_zero(time.size(), 0), spike(time.size(), 0);
+  for (const Flag& flag : a_.flags) {
+    std::vector<std::uint8_t>& mask = flag.cause == FlagCause::kNearZeroForce ? near_zero : spike;
+    for (std::size_t k = flag.samples.begin; k < flag.samples.end && k < mask.size(); ++k) mask[k] = 1;
+  }
+  AddRuns(time, first, end, [&near_zero](std::size_t k) { return near_zero[k] != 0; }, NearZeroForceFill(),
+          "near-zero F_z", panel);
+  AddRuns(time, first, end, [&spike](std::size_t k) { return spike[k] != 0; }, SpikeFill(), "flagged", panel);
+
+  for (std::size_t f = 0; f < a_.feet.size(); ++f) {
+    const FootAnalysis& foot = a_.feet[f];
+    if (foot.fz.size() != time.size()) continue;
+    LineSeries line;
+    line.label = fmt::format("F_z {} ({})", foot.geometry.sensor, foot.geometry.left ? "left" : "right");
+    line.style = FootStyle(f);
+    line.x.assign(time.begin() + static_cast<std::ptrdiff_t>(first), time.begin() + static_cast<std::ptrdiff_t>(end));
+    line.y.assign(foot.fz.begin() + static_cast<std::ptrdiff_t>(first),
+                  foot.fz.begin() + static_cast<std::ptrdiff_t>(end));
+    panel.lines.push_back(std::move(line));
+    const double value = InterpolateAt(foot.fz, at);
+    if (std::isfinite(value)) panel.markers.push_back({"", Marker::Shape::kCircle, t, value, 3.5, FootStyle(f).color, true});
+  }
+  panel.vertical_lines.push_back({t, LineStyle{Color{0.8, 0.1, 0.1, 1.0}, 0.8, {}}, ""});
   return figure;
 }
 

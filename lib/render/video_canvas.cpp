@@ -71,6 +71,7 @@ std::vector<Region> Regions(VideoLayout layout, int width, int height) {
 // One 2-D region: its part of the frame's surface and the scenes it draws.
 struct FigureRegion {
   RegionKind kind;
+  int x, y;                  // the region's top-left corner in the frame [px]
   cairo_surface_t* surface;  // a view of the frame's surface: drawing here draws there
   FrameScenes scenes;
   RenderOptions render;
@@ -100,7 +101,7 @@ class VideoCanvas final : public VideoFrameRenderer {
     render.dpi = scene.dpi;
     render.font_size_pt = kVideoFontPt;
     cairo_surface_t* view = cairo_surface_create_for_rectangle(surface_, where.x, where.y, where.width, where.height);
-    figures_.push_back({where.kind, view, FrameScenes(analysis, scene), render});
+    figures_.push_back({where.kind, where.x, where.y, view, FrameScenes(analysis, scene), render});
   }
 
   void AddRobotRegion(const Region& where, std::unique_ptr<RobotFrames> frames) {
@@ -108,13 +109,25 @@ class VideoCanvas final : public VideoFrameRenderer {
   }
 
   bool Draw(double t, std::string& error) override {
+    plot_areas_.clear();
     for (FigureRegion& region : figures_) {
       const Figure figure = region.kind == RegionKind::kTopView ? region.scenes.TopView(t) : region.scenes.Plots(t);
       cairo_t* cr = cairo_create(region.surface);
-      cairo_scale(cr, region.render.dpi / 72.0, region.render.dpi / 72.0);
-      error = DrawFigure(cr, figure, region.render, region.render.dpi / 72.0);
+      const double scale = region.render.dpi / 72.0;
+      cairo_scale(cr, scale, scale);
+      std::vector<PlotArea> areas_pt;
+      error = DrawFigure(cr, figure, region.render, scale, areas_pt);
       cairo_destroy(cr);
       if (!error.empty()) return false;
+      if (region.kind == RegionKind::kPlots) {
+        for (PlotArea area : areas_pt) {  // points of the region -> pixels of the frame
+          area.left_px = region.x + area.left_px * scale;
+          area.top_px = region.y + area.top_px * scale;
+          area.width_px *= scale;
+          area.height_px *= scale;
+          plot_areas_.push_back(area);
+        }
+      }
     }
     if (robot_) return DrawRobot(t, error);
     cairo_surface_flush(surface_);
@@ -124,6 +137,12 @@ class VideoCanvas final : public VideoFrameRenderer {
   const std::uint8_t* pixels() const override { return cairo_image_surface_get_data(surface_); }
   int stride() const override { return cairo_image_surface_get_stride(surface_); }
   Image ToImage() const override { return ImageFromArgb32(surface_); }
+  std::optional<double> TimeAt(double x_px, double y_px) const override {
+    for (const PlotArea& area : plot_areas_) {
+      if (area.Contains(x_px, y_px)) return area.XAt(x_px);
+    }
+    return std::nullopt;
+  }
 
  private:
   bool DrawRobot(double t, std::string& error) {
@@ -167,6 +186,7 @@ class VideoCanvas final : public VideoFrameRenderer {
   std::string trial_name_;
   std::vector<FigureRegion> figures_;
   std::optional<RobotRegion> robot_;
+  std::vector<PlotArea> plot_areas_;  // the time plots' plot areas in the last frame [frame px]
 };
 
 }  // namespace

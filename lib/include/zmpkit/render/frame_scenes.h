@@ -15,6 +15,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "zmpkit/analysis/analysis.h"
@@ -74,6 +75,12 @@ class FrameScenes {
   /// x and y of zmp_actual, zmp_full and planned_zmp against time with the double-support phases
   /// shaded, and a cursor at t with a marker on each series.
   Figure Plots(double t) const;
+  /// Each foot's f_z against time over the plots' window, with the double-support phases, the
+  /// samples where a foot's f_z is unknown (masked) and the analysis's flags (near-zero force, and
+  /// the others: jumps, outside the sole or support) as bands, and a cursor at t (the viewer's).
+  Figure Forces(double t) const;
+  /// The time window the plots show at t: the whole span, or plot_span_s about t within it [s].
+  std::pair<double, double> PlotWindow(double t) const;
   /// A frame's size in the Figures' millimetres: width_px (height_px) at dpi.
   double width_mm() const;
   double height_mm() const;

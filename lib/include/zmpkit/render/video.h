@@ -94,6 +94,9 @@ class VideoFrameRenderer {
   virtual int stride() const = 0;
   /// The last frame drawn as straight RGBA (for tests, the viewer, a still).
   virtual Image ToImage() const = 0;
+  /// The trial time under pixel (x, y) of the last frame drawn, when it lies in the plot area of a
+  /// time plot (the viewer seeks there on a click); nullopt elsewhere.
+  virtual std::optional<double> TimeAt(double /*x_px*/, double /*y_px*/) const { return std::nullopt; }
 };
 
 struct VideoReport {
