@@ -2,7 +2,7 @@
 // 1280x720 viewer frame (the composite with the robot in 3D, the f_z plot, the numbers, the slider)
 // plus the copy XPutImage makes of it. Target on the 2-core machine: <= 30 ms a redraw, so a key
 // press feels immediate. Reports the mean (Google Benchmark's time) and the slowest redraw seen
-// (max_ms). Results: bench/RESULTS.md.
+// (max_ms) and the 95th percentile (p95_ms). Results: bench/RESULTS.md.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -59,7 +59,13 @@ void SeekAndRedraw(benchmark::State& state) {
   std::uniform_int_distribution<std::size_t> any(0, navigation.size() - 1);
   ViewerState viewer;
   std::string error;
-  double slowest = 0.0;
+  // One frame first: the 3-D context's shaders and cairo's glyph caches are made on first use, once
+  // per viewer, before the window shows anything.
+  if (!composer->Compose(viewer, error)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  std::vector<double> times_ms;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     Seek(viewer, navigation, any(random));
@@ -69,9 +75,11 @@ void SeekAndRedraw(benchmark::State& state) {
     }
     std::memcpy(sent.data(), composer->pixels(), sent.size());
     benchmark::DoNotOptimize(sent.data());
-    slowest = std::max(slowest, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    times_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
-  state.counters["max_ms"] = slowest;
+  std::sort(times_ms.begin(), times_ms.end());
+  state.counters["p95_ms"] = times_ms[times_ms.size() * 95 / 100];
+  state.counters["max_ms"] = times_ms.back();
 }
 
 BENCHMARK(SeekAndRedraw)->Args({1280, 720})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->Iterations(100);

@@ -60,7 +60,7 @@ std::vector<PanelLine> NumbersAt(const ZmpAnalysis& a, const Navigation& navigat
   for (const auto& [name, margin] : a.margins) {
     const double m = k < margin.size() ? margin[k] : std::nan("");
     add(std::isfinite(m) && m < 0.0 ? Kind::kWarning : Kind::kValue,
-        std::isfinite(m) ? fmt::format("{:<26}{}", Name(name, 26), Mm(m)) : fmt::format("{:<26}  none (flight or unknown)", Name(name, 26)));
+        std::isfinite(m) ? fmt::format("{:<26}{}", Name(name, 26), Mm(m)) : fmt::format("{:<26}    none", Name(name, 26)));
   }
 
   const std::vector<const FlaggedInterval*> active = navigation.FlagsAt(k);
