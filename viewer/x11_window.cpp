@@ -107,8 +107,9 @@ class Window {
 
 }  // namespace
 
-std::string WindowTitle(const std::string& trial_name, const Navigation& navigation, std::size_t k) {
-  return fmt::format("zmpkit view {}  sample {}  t = {:.4f} s", trial_name, k, navigation.TimeOf(k));
+std::string WindowTitle(const std::string& trial_name, const Navigation& navigation, const ViewerState& state) {
+  return fmt::format("zmpkit view {}  sample {}  t = {:.4f} s{}", trial_name, state.sample,
+                     navigation.TimeOf(state.sample), state.help ? "  [help]" : "");
 }
 
 WindowOutcome RunViewerWindow(FrameComposer& composer, const Navigation& navigation, ViewerState& state,
@@ -131,7 +132,7 @@ WindowOutcome RunViewerWindow(FrameComposer& composer, const Navigation& navigat
   const auto redraw = [&]() {
     if (!composer.Compose(state, error)) return false;
     window.Show();
-    window.SetTitle(WindowTitle(options.trial_name, navigation, state.sample));
+    window.SetTitle(WindowTitle(options.trial_name, navigation, state));
     return true;
   };
   if (!redraw()) return WindowOutcome::kFailed;

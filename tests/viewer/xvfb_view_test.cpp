@@ -206,11 +206,32 @@ TEST_F(XvfbViewerTest, KeysAndClicksMoveTheCursorAndTheWindowShowsTheHeadlessFra
   ExpectScreenshotIsHeadless(trial, clicked);
 
   // Go to a time by typing it.
+  const std::size_t typed_at = *nav.SampleAt(1.5);
   Keys("g 1 period 5 Return");
-  WaitForSample(*nav.SampleAt(1.5));
+  WaitForSample(typed_at);
+
+  // The help overlay covers the composite only, in the window only.
+  Keys("h");
+  for (int wait = 0; wait < 400 && Title().find("[help]") == std::string::npos; ++wait) std::this_thread::sleep_for(25ms);
+  ASSERT_NE(Title().find(fmt::format("  sample {}  ", typed_at)), std::string::npos);
+  ASSERT_NE(Title().find("[help]"), std::string::npos);
+  const render::Image help = Screenshot("help");
+  const render::Image plain = Headless(trial, typed_at);
+  EXPECT_LT(render::Psnr(help, plain), 30.0);
+  std::size_t differing_outside = 0;
+  for (int row = 0; row < help.height; ++row) {
+    for (int column = layout.composite.width; column < help.width; ++column) {  // the panel, the slider's right part
+      const std::size_t i = (static_cast<std::size_t>(row) * help.width + column) * 4;
+      differing_outside += help.rgba[i] != plain.rgba[i] || help.rgba[i + 1] != plain.rgba[i + 1];
+    }
+  }
+  EXPECT_EQ(differing_outside, 0u);
+  Keys("h");
+  for (int wait = 0; wait < 400 && Title().find("[help]") != std::string::npos; ++wait) std::this_thread::sleep_for(25ms);
+  ASSERT_EQ(Title().find("[help]"), std::string::npos);
 
   // Save the frame: the file is the frame the headless mode writes.
-  const std::size_t saved_at = *nav.SampleAt(1.5);
+  const std::size_t saved_at = typed_at;
   Keys("s");
   const std::string saved = fmt::format("{}/{}-sample{}.png", dir_, analysis->trial_name, saved_at);
   for (int wait = 0; wait < 200 && !std::filesystem::exists(saved); ++wait) std::this_thread::sleep_for(25ms);
@@ -219,9 +240,7 @@ TEST_F(XvfbViewerTest, KeysAndClicksMoveTheCursorAndTheWindowShowsTheHeadlessFra
   ASSERT_TRUE(file) << saved;
   EXPECT_EQ(render::Psnr(*file, Headless(trial, saved_at)), std::numeric_limits<double>::infinity());
 
-  // The help overlay shows; q quits with exit code 0.
-  Keys("h");
-  std::this_thread::sleep_for(500ms);
+  // q quits with exit code 0.
   Keys("q");
   for (int wait = 0; wait < 400 && !std::filesystem::exists(dir_ + "/rc"); ++wait) std::this_thread::sleep_for(25ms);
   EXPECT_EQ(testing::ReadWholeFile(dir_ + "/rc"), "0\n") << testing::ReadWholeFile(dir_ + "/view.log");

@@ -25,12 +25,13 @@ enum class WindowOutcome {
 };
 
 /// Opens the window, runs until the user quits, closes it. The title always reads
-/// "zmpkit view <trial>  sample <k>  t = <t> s" for the frame on screen (set after its pixels
-/// reached the server, so a script that sees the title can take the picture).
+/// "zmpkit view <trial>  sample <k>  t = <t> s" for the frame on screen, with "  [help]" while the
+/// help overlay shows (set after the frame's pixels reached the server, so a script that sees the
+/// title can take the picture).
 WindowOutcome RunViewerWindow(FrameComposer& composer, const Navigation& navigation, ViewerState& state,
                               const WindowOptions& options, std::string& error);
 
-/// The window's title for sample k.
-std::string WindowTitle(const std::string& trial_name, const Navigation& navigation, std::size_t k);
+/// The window's title for `state`.
+std::string WindowTitle(const std::string& trial_name, const Navigation& navigation, const ViewerState& state);
 
 }  // namespace zmpkit::viewer
