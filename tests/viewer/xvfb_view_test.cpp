@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <thread>
 
 #include <fmt/format.h>
@@ -204,6 +205,26 @@ TEST_F(XvfbViewerTest, KeysAndClicksMoveTheCursorAndTheWindowShowsTheHeadlessFra
   ASSERT_EQ(X(fmt::format("xdotool mousemove --window {} {} {} click 1", window_, x, y)).code, 0);
   WaitForSample(clicked);
   ExpectScreenshotIsHeadless(trial, clicked);
+
+  // A click on the f_z plot, at two thirds of its width: the time under that pixel as the
+  // composer of the same frame maps it.
+  {
+    CollectingSink composer_sink;
+    std::unique_ptr<FrameComposer> composer =
+        FrameComposer::Create(imported->trial, *analysis, nav, {}, composer_sink, trial);
+    ASSERT_TRUE(composer);
+    ViewerState shown;
+    Seek(shown, nav, clicked);
+    std::string error;
+    ASSERT_TRUE(composer->Compose(shown, error)) << error;
+    const int px = layout.forces.x + layout.forces.width * 2 / 3, py = layout.forces.y + layout.forces.height / 2;
+    const std::optional<double> t = composer->TimeAt(px, py);
+    ASSERT_TRUE(t);
+    const std::size_t on_plot = *nav.SampleAt(*t);
+    ASSERT_NE(on_plot, clicked);
+    ASSERT_EQ(X(fmt::format("xdotool mousemove --window {} {} {} click 1", window_, px, py)).code, 0);
+    WaitForSample(on_plot);
+  }
 
   // Go to a time by typing it.
   const std::size_t typed_at = *nav.SampleAt(1.5);
