@@ -26,6 +26,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 add_subdirectory(lib)
+add_subdirectory(reports)  # zmpkit_reports: batch reports (zmpkit report)
 add_subdirectory(cli)
 add_subdirectory(samples)
 

@@ -8,9 +8,11 @@ add_executable(zmpkit_cli
   analyze.cpp analysis_options.cpp  # zmpkit analyze (lib/analysis)
   figures.cpp  # zmpkit figures (lib/render)
   video.cpp  # zmpkit video (lib/render)
+  report.cpp  # zmpkit report (reports/)
 )
 set_target_properties(zmpkit_cli PROPERTIES OUTPUT_NAME zmpkit)
 target_include_directories(zmpkit_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(zmpkit_cli PRIVATE ZMPKIT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(zmpkit_cli PRIVATE zmpkit::core zmpkit::render CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_link_libraries(zmpkit_cli PRIVATE zmpkit_sim)  # zmpkit simulate
+target_link_libraries(zmpkit_cli PRIVATE zmpkit::reports)  # zmpkit report

@@ -14,6 +14,7 @@ enum ExitCode : int {
   kUsage = 2,              ///< bad command line
   kBadInput = 3,           ///< an input could not be read or is invalid
   kOutputFailed = 4,       ///< an output could not be written
+  kTrialsAndGateFailed = 5,  ///< `zmpkit report`: some trials failed (3) and a gate failed on others (1)
   kInternalError = 70,     ///< a bug in zmpkit (EX_SOFTWARE)
 };
 

@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
       "Reads robot models (OpenHRP VRML97, URDF, MJCF) and walking logs, computes the reference\n"
       "ZMP (from the motion) and the actual ZMP (from foot force/torque sensors), and compares them.\n"
       "Exit codes: 0 success, 1 a quality gate failed, 2 usage error, 3 bad or unreadable input,\n"
-      "4 output not writable, 70 internal error.",
+      "4 output not writable, 5 some trials failed and a gate failed (report), 70 internal error.",
       "zmpkit"};
   app.set_version_flag("--version", std::string("zmpkit ") + ZMPKIT_VERSION);
   app.require_subcommand(1);
@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   RegisterAnalyzeVerb(app, runner);
   RegisterFiguresVerb(app, runner);
   RegisterVideoVerb(app, runner);
+  RegisterReportVerb(app, runner);
 
   try {
     app.parse(argc, argv);

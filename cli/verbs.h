@@ -16,5 +16,6 @@ void RegisterSimulateVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit simu
 void RegisterAnalyzeVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit analyze` (analyze.cpp, lib/analysis)
 void RegisterFiguresVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit figures` (figures.cpp, lib/render)
 void RegisterVideoVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit video` (video.cpp, lib/render)
+void RegisterReportVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit report` (report.cpp, reports/)
 
 }  // namespace zmpkit::cli

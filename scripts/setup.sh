@@ -24,6 +24,8 @@ packages=(
   ffmpeg                                        # tests: ffprobe checks the videos' frame count and duration
   libgtest-dev libgmock-dev libbenchmark-dev    # tests and benchmarks
   clang libclang-rt-14-dev                      # libFuzzer targets of the importers (scripts/run-fuzzers.sh)
+  chromium chromium-driver python3              # tests: the report's site checked in headless Chromium (WebDriver, tests/reports/browser_check.py)
+  bc time                                       # bench/report_bench.sh: timing the report runs
 )
 
 missing=()

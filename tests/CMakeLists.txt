@@ -90,3 +90,16 @@ add_dependencies(figures_cli_test zmpkit_cli)
 zmpkit_add_test(render3d_test SOURCES render/scene3d_test.cpp render/offscreen_renderer_test.cpp
   render/robot_figure_test.cpp LIBS zmpkit::render)
 target_include_directories(render3d_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/render's private headers
+
+# reports: batch reports (issue #8): escaping, hashes, shards, gates, batch files, result JSON and
+# step curves (closed forms), the trial job (incremental, corrupt trials), shards merged = one run
+zmpkit_add_test(reports_test SOURCES reports/reports_basics_test.cpp reports/reports_job_test.cpp
+  LIBS zmpkit::reports)
+# reports: `zmpkit report` over 50 generated trials, and the site in headless Chromium (Debian's
+# chromium and chromium-driver, driven by browser_check.py; skipped when absent). Screenshots land
+# in the build folder.
+zmpkit_add_test(report_cli_test SOURCES reports/report_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(report_cli_test zmpkit_cli)
+target_compile_definitions(report_cli_test PRIVATE
+  ZMPKIT_BROWSER_CHECK="${CMAKE_CURRENT_SOURCE_DIR}/reports/browser_check.py"
+  ZMPKIT_REPORT_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/report_screenshots")
