@@ -124,7 +124,7 @@ StepCurveStats CombineStepCurves(const std::vector<TrialEntry>& entries, std::si
 
 std::vector<render::Figure> BuildCrossFigures(const std::vector<TrialEntry>& entries, std::vector<std::string>& skipped) {
   std::vector<render::Figure> figures;
-  const auto histograms = [&](const std::string& name, const std::string& title,
+  const auto histograms = [&](const std::string& name, const std::string& title, const std::string& note,
                               std::vector<std::tuple<std::string, std::string, double TrialMetrics::*, double>> panels) {
     render::Figure figure;
     figure.name = name;
@@ -139,16 +139,18 @@ std::vector<render::Figure> BuildCrossFigures(const std::vector<TrialEntry>& ent
       return;
     }
     figure.height_mm = 12.0 + 45.0 * static_cast<double>(figure.panels.size());
-    figure.notes.push_back("zmp_full − zmp_actual over each whole trial; trials that failed are left out");
+    figure.notes.push_back(note + "; trials that failed are left out");
     figures.push_back(std::move(figure));
   };
-  histograms("cross_rms_error", "RMS reference − actual ZMP error over trials",
+  histograms("cross_rms_error", "RMS reference − actual ZMP error over trials", "zmp_full − zmp_actual over each whole trial",
              {{"RMS error x", "RMS error x [mm]", &TrialMetrics::rms_x_m, 1e3},
               {"RMS error y", "RMS error y [mm]", &TrialMetrics::rms_y_m, 1e3}});
   histograms("cross_max_error", "Largest reference − actual ZMP error over trials",
+             "zmp_full − zmp_actual over each whole trial",
              {{"max |error| x", "max |error x| [mm]", &TrialMetrics::max_x_m, 1e3},
               {"max |error| y", "max |error y| [mm]", &TrialMetrics::max_y_m, 1e3}});
   histograms("cross_margin", "Stability margin of the actual ZMP over trials",
+             "zmp_actual's signed distance to its support polygon's edge, positive inside",
              {{"minimum margin", "minimum margin of zmp_actual [mm]", &TrialMetrics::min_margin_m, 1e3},
               {"time outside the support polygon", "time outside [s]", &TrialMetrics::outside_time_s, 1.0}});
 

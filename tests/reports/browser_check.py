@@ -104,6 +104,8 @@ return out;"""
 def check_links(driver, page, failures):
     for url in driver.js(LINKS_JS):
         parsed = urllib.parse.urlparse(url)
+        if parsed.scheme == "data":
+            continue  # inline, offline by nature
         if parsed.scheme != "file":
             failures.append(f"{page}: a link leaves the report (no network allowed): {url}")
             continue

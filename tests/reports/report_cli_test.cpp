@@ -12,6 +12,9 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <system_error>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -69,7 +72,8 @@ std::map<std::string, std::string> FilesUnder(const fs::path& root) {
 class ReportCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = testing::FreshTempDir("report_cli");
+    // ctest runs each test in a process of its own, maybe at once: each process its own campaign.
+    root_ = testing::FreshTempDir("report_cli_" + std::to_string(getpid()));
     for (const char* sample : {"walk4-stabilized", "walk4-open", "sway", "walk8-push"}) {
       trials_.push_back(testing::Samples(std::string("trials/") + sample).string());
     }
@@ -92,6 +96,11 @@ class ReportCli : public ::testing::Test {
     const auto start = std::chrono::steady_clock::now();
     run_ = RunCli("report --batch " + batch_ + " --out " + out_ + " -j 2");
     seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  static void TearDownTestSuite() {
+    std::error_code error;
+    fs::remove_all(root_, error);
   }
 
   static std::string fmt(const std::string& prefix, std::size_t n) { return prefix + std::to_string(n); }

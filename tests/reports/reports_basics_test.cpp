@@ -87,7 +87,9 @@ TEST(Shard, ShardsPartitionTheBatch) {
         const std::vector<std::size_t> positions = ShardPositions(trials, {i, n});
         for (std::size_t k = 0; k < positions.size(); ++k) {
           EXPECT_EQ(positions[k] % n, i);
-          if (k > 0) EXPECT_GT(positions[k], positions[k - 1]);
+          if (k > 0) {
+            EXPECT_GT(positions[k], positions[k - 1]);
+          }
         }
         all.insert(positions.begin(), positions.end());
       }
@@ -208,7 +210,9 @@ TEST(BatchFile, ErrorsNameTheFileLineAndWhatWasExpected) {
     ASSERT_TRUE(sink.has_errors()) << c.text;
     const Diagnostic& d = sink.diagnostics().front();
     EXPECT_EQ(d.path, path);
-    if (c.line > 0) EXPECT_EQ(d.line, c.line) << c.text << Format(d);
+    if (c.line > 0) {
+      EXPECT_EQ(d.line, c.line) << c.text << Format(d);
+    }
     EXPECT_NE(d.message.find(c.says), std::string::npos) << Format(d);
   }
   CollectingSink sink;

@@ -35,7 +35,7 @@ struct QualityGates {
 
 /// What each trial's page draws.
 struct PageOptions {
-  double figure_dpi{80.0};  ///< PNG resolution of the trial's figures
+  double figure_dpi{110.0};  ///< PNG resolution of the trial's figures
 };
 
 struct Batch {
