@@ -23,7 +23,7 @@ std::string CrossPage(const std::vector<TrialEntry>& entries, const std::vector<
       "<style>body{font-family:\"DejaVu Sans\",sans-serif;font-size:14px;margin:1.5em;color:#222}"
       "table{border-collapse:collapse;margin:0.5em 0 1.5em}th,td{border:1px solid #bbb;padding:3px 7px;text-align:right}"
       "th{background:#eee}td.text{text-align:left}img{max-width:100%;border:1px solid #ddd}"
-      "figure{display:inline-block;margin:0.5em}</style>\n</head>\n<body>\n";
+      "figure{display:inline-block;margin:0.5em;vertical-align:top}</style>\n</head>\n<body>\n";
   page += "<p><a href=\"index.html\">← all trials</a></p>\n<h1>Across trials</h1>\n";
   std::size_t analysed = 0;
   for (const TrialEntry& e : entries) analysed += e.result.ok ? 1 : 0;

@@ -23,7 +23,7 @@ tr.gate td{background:#fff3cd}
 th[aria-sort=ascending]::after{content:" \25B2"}
 th[aria-sort=descending]::after{content:" \25BC"}
 pre{background:#f6f6f6;padding:0.6em;overflow-x:auto;white-space:pre-wrap}
-figure{display:inline-block;margin:0.5em}
+figure{display:inline-block;margin:0.5em;vertical-align:top}
 img{max-width:100%;border:1px solid #ddd}
 .bad{color:#b00020;font-weight:bold}
 .good{color:#1b6e20}

@@ -70,7 +70,6 @@ bool StillValid(const TrialResult& saved, const BatchTrial& trial, const std::st
   if (saved.path != trial.path || saved.id != trial.id || saved.settings_hash != settings_hash || saved.inputs.empty()) {
     return false;
   }
-  if (saved.name != (trial.label.empty() ? saved.name : trial.label)) return false;
   std::vector<std::string> listed;
   for (const InputFile& input : saved.inputs) listed.push_back(input.path);
   const std::vector<InputFile> now = HashInputs(trial.path, listed);
@@ -159,7 +158,11 @@ JobOutcome RunTrialJob(const BatchTrial& trial, const JobSettings& settings, con
   TrialResult& result = outcome.result;
   const fs::path folder = TrialFolder(report_dir, trial.id);
   const fs::path result_file = folder / "result.json";
-  const std::string settings_hash = SettingsHash(settings);
+  // The batch's label is part of the hash: a renamed trial's result must show its new name.
+  ContentHash trial_hash;
+  trial_hash.AddField(SettingsHash(settings));
+  trial_hash.AddField(trial.label);
+  const std::string settings_hash = trial_hash.Hex();
   std::error_code error;
   if (!settings.force && fs::exists(result_file, error)) {
     std::string why;

@@ -20,14 +20,14 @@
 namespace zmpkit::reports {
 namespace {
 
-TEST(EscapeHtml, ReplacesEveryMarkupCharacter) {
+TEST(ReportsEscapeHtml, ReplacesEveryMarkupCharacter) {
   EXPECT_EQ(EscapeHtml("<script>alert(1)</script>"), "&lt;script&gt;alert(1)&lt;/script&gt;");
   EXPECT_EQ(EscapeHtml("a & b \"c\" 'd'"), "a &amp; b &quot;c&quot; &#39;d&#39;");
   EXPECT_EQ(EscapeHtml("plain text, 1.5 mm"), "plain text, 1.5 mm");
   EXPECT_EQ(EscapeHtml("&amp;"), "&amp;amp;");  // escaping twice shows the first escape as text
 }
 
-TEST(SafeFileStem, KeepsOnlySafeCharactersAndTellsNamesApart) {
+TEST(ReportsSafeFileStem, KeepsOnlySafeCharactersAndTellsNamesApart) {
   const std::string stem = SafeFileStem("../../etc/passwd");
   EXPECT_EQ(stem.find('/'), std::string::npos);
   EXPECT_EQ(stem.find('.'), std::string::npos);
@@ -39,7 +39,7 @@ TEST(SafeFileStem, KeepsOnlySafeCharactersAndTellsNamesApart) {
   EXPECT_LE(SafeFileStem(std::string(200, 'x')).size(), 40u + 1 + 8);
 }
 
-TEST(ContentHash, MatchesFnv1a64TestVectors) {
+TEST(ReportsContentHash, MatchesFnv1a64TestVectors) {
   const auto hex = [](std::string_view text) {
     ContentHash hash;
     hash.Add(text);
@@ -50,7 +50,7 @@ TEST(ContentHash, MatchesFnv1a64TestVectors) {
   EXPECT_EQ(hex("foobar"), "85944171f73967e8");
 }
 
-TEST(ContentHash, FieldsAreDelimited) {
+TEST(ReportsContentHash, FieldsAreDelimited) {
   ContentHash ab_c, a_bc;
   ab_c.AddField("ab");
   ab_c.AddField("c");
@@ -59,14 +59,14 @@ TEST(ContentHash, FieldsAreDelimited) {
   EXPECT_NE(ab_c.Hex(), a_bc.Hex());
 }
 
-TEST(ContentHash, HashesFilesAsTheirBytes) {
+TEST(ReportsContentHash, HashesFilesAsTheirBytes) {
   const std::string dir = testing::FreshTempDir("reports_hash");
   std::ofstream(dir + "/f.txt", std::ios::binary) << "foobar";
   EXPECT_EQ(HashFile(dir + "/f.txt").value_or(""), "85944171f73967e8");
   EXPECT_FALSE(HashFile(dir + "/missing.txt").has_value());
 }
 
-TEST(Shard, ParsesIOfN) {
+TEST(ReportsShard, ParsesIOfN) {
   std::string error;
   const std::optional<ShardSpec> shard = ParseShard("2/5", error);
   ASSERT_TRUE(shard.has_value()) << error;
@@ -79,7 +79,7 @@ TEST(Shard, ParsesIOfN) {
   }
 }
 
-TEST(Shard, ShardsPartitionTheBatch) {
+TEST(ReportsShard, ShardsPartitionTheBatch) {
   for (std::size_t n : {1u, 2u, 3u, 7u}) {
     for (std::size_t trials : {0u, 1u, 5u, 50u}) {
       std::multiset<std::size_t> all;
@@ -115,7 +115,7 @@ TrialResult Analysed(double rms_x, double rms_y, double min_margin) {
   return r;
 }
 
-TEST(Gates, PassAndFailAtTheirLimits) {
+TEST(ReportsGates, PassAndFailAtTheirLimits) {
   QualityGates gates;
   gates.max_rms_error_m = 0.010;
   gates.min_margin_m = 0.005;
@@ -133,7 +133,7 @@ TEST(Gates, PassAndFailAtTheirLimits) {
   EXPECT_FALSE(rows[1].passed);
 }
 
-TEST(Gates, AnUndefinedMetricFailsAndAFailedTrialIsNotEvaluated) {
+TEST(ReportsGates, AnUndefinedMetricFailsAndAFailedTrialIsNotEvaluated) {
   QualityGates gates;
   gates.max_rms_error_m = 1.0;
   gates.mass_check = true;
@@ -154,7 +154,7 @@ std::string WriteFile(const std::string& dir, const std::string& name, const std
   return dir + "/" + name;
 }
 
-TEST(BatchFile, ReadsTrialsSettingsGatesAndPage) {
+TEST(ReportsBatchFile, ReadsTrialsSettingsGatesAndPage) {
   const std::string dir = testing::FreshTempDir("reports_batch_ok");
   const std::string path = WriteFile(dir, "batch.yaml",
                                      "zmpkit_batch: 1\n"
@@ -186,7 +186,7 @@ TEST(BatchFile, ReadsTrialsSettingsGatesAndPage) {
   EXPECT_NE(batch->trials[0].id, batch->trials[1].id);
 }
 
-TEST(BatchFile, ErrorsNameTheFileLineAndWhatWasExpected) {
+TEST(ReportsBatchFile, ErrorsNameTheFileLineAndWhatWasExpected) {
   const std::string dir = testing::FreshTempDir("reports_batch_bad");
   struct Case {
     std::string text;
@@ -220,7 +220,7 @@ TEST(BatchFile, ErrorsNameTheFileLineAndWhatWasExpected) {
   EXPECT_NE(Format(sink.diagnostics().at(0)).find("cannot read the batch file"), std::string::npos);
 }
 
-TEST(BatchFile, ATrialNamedTwiceIsAnError) {
+TEST(ReportsBatchFile, ATrialNamedTwiceIsAnError) {
   Batch batch = BatchOfPaths({"a/b", "c", "a/b"});
   CollectingSink sink;
   EXPECT_FALSE(AssignTrialIds(batch, sink));
@@ -228,7 +228,7 @@ TEST(BatchFile, ATrialNamedTwiceIsAnError) {
   EXPECT_NE(sink.diagnostics()[0].message.find("'a/b' is named twice"), std::string::npos);
 }
 
-TEST(BatchFile, TheSettingsFingerprintSeesEverySetting) {
+TEST(ReportsBatchFile, TheSettingsFingerprintSeesEverySetting) {
   const AnalysisOptions base;
   const std::string fingerprint = SettingsFingerprint(base, PageOptions{});
   AnalysisOptions changed = base;
@@ -243,7 +243,7 @@ TEST(BatchFile, TheSettingsFingerprintSeesEverySetting) {
   EXPECT_EQ(SettingsFingerprint(base, PageOptions{}), fingerprint);
 }
 
-TEST(TrialResultJson, RoundTripsToTheSameBytesWithNaNAsNull) {
+TEST(ReportsTrialResultJson, RoundTripsToTheSameBytesWithNaNAsNull) {
   TrialResult r = Analysed(0.1 + 0.2, 1.0 / 3.0, kNaN);
   r.id = "walk-0123abcd";
   r.path = "/data/<walk>.yaml";
@@ -277,7 +277,7 @@ TEST(TrialResultJson, RoundTripsToTheSameBytesWithNaNAsNull) {
   EXPECT_FALSE(error.empty());
 }
 
-TEST(StepCurves, CombineIntoTheMeanAndPopulationSdOfAllSteps) {
+TEST(ReportsStepCurves, CombineIntoTheMeanAndPopulationSdOfAllSteps) {
   // Trial 1: two steps with values 1 and 3 at every point; trial 2: one step with 5. Mean 3, SD
   // sqrt(((1-3)² + 0 + (5-3)²) / 3) = sqrt(8/3).
   std::vector<TrialEntry> entries(3);

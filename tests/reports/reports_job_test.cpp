@@ -55,7 +55,7 @@ std::map<std::string, std::string> FilesUnder(const fs::path& root) {
   return files;
 }
 
-TEST(TrialJob, AnalysesASampleTrialAndReusesItUntilAnInputOrSettingChanges) {
+TEST(ReportsTrialJob, AnalysesASampleTrialAndReusesItUntilAnInputOrSettingChanges) {
   const std::string root = testing::FreshTempDir("reports_job");
   Batch batch = BatchOfPaths({OwnWalkTrial(root + "/walk")});
   CollectingSink sink;
@@ -94,6 +94,14 @@ TEST(TrialJob, AnalysesASampleTrialAndReusesItUntilAnInputOrSettingChanges) {
   EXPECT_TRUE(RunTrialJob(trial, settings, out).reused);
   settings.version = "test2";  // zmpkit's version changed
   EXPECT_FALSE(RunTrialJob(trial, settings, out).reused);
+  BatchTrial renamed = trial;
+  renamed.label = "renamed in the batch";
+  const JobOutcome relabelled = RunTrialJob(renamed, settings, out);
+  EXPECT_FALSE(relabelled.reused);
+  EXPECT_EQ(relabelled.result.name, "renamed in the batch");
+  const JobOutcome unlabelled = RunTrialJob(trial, settings, out);
+  EXPECT_FALSE(unlabelled.reused);
+  EXPECT_EQ(unlabelled.result.name, "walk4-stabilized");
 
   {  // one byte of the CSV changed (a digit of the last row's time stamp)
     std::fstream csv(root + "/walk/trial.csv", std::ios::in | std::ios::out | std::ios::binary);
@@ -107,7 +115,7 @@ TEST(TrialJob, AnalysesASampleTrialAndReusesItUntilAnInputOrSettingChanges) {
   EXPECT_FALSE(RunTrialJob(trial, settings, out).reused);
 }
 
-TEST(TrialJob, ACorruptTrialGetsItsResultRowAndPageWithTheDiagnostics) {
+TEST(ReportsTrialJob, ACorruptTrialGetsItsResultRowAndPageWithTheDiagnostics) {
   const std::string root = testing::FreshTempDir("reports_corrupt");
   Batch batch = BatchOfPaths({CorruptTrial(root + "/corrupt"), root + "/does-not-exist"});
   CollectingSink sink;
@@ -136,7 +144,7 @@ TEST(TrialJob, ACorruptTrialGetsItsResultRowAndPageWithTheDiagnostics) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);  // header + both trials
 }
 
-TEST(Report, ShardsMergedGiveTheSameBytesAsOneRun) {
+TEST(ReportsAssembly, ShardsMergedGiveTheSameBytesAsOneRun) {
   const std::string root = testing::FreshTempDir("reports_shards");
   std::vector<std::string> paths;
   for (const char* sample : {"walk4-stabilized", "walk4-open", "sway"}) {

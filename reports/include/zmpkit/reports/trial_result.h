@@ -91,7 +91,7 @@ struct TrialResult {
   std::vector<IntervalRow> intervals;
   std::vector<std::string> figures;  ///< PNG files in the trial's folder, in the figure set's order
   StepCurveSums step_curves;
-  std::string settings_hash;  ///< of the settings and zmpkit's version
+  std::string settings_hash;  ///< of the settings, zmpkit's version and the batch's label for the trial
   std::vector<InputFile> inputs;  ///< the files the result came from, with their hashes
 };
 
