@@ -251,6 +251,8 @@ TEST_F(ReportCli, UsageAndBatchFileErrorsHaveTheirExitCodes) {
   EXPECT_EQ(shard.exit_code, 2);
   EXPECT_TRUE(Contains(shard.err, "--shard")) << shard.err;
   EXPECT_EQ(RunCli("report " + trials_[0] + " " + trials_[0] + " --out " + root_ + "/x").exit_code, 2);
+  EXPECT_EQ(RunCli("report " + trials_[0] + " --out " + root_ + "/x --from " + root_).exit_code, 2);  // no --merge
+  EXPECT_EQ(RunCli("report " + trials_[0] + " --out " + root_ + "/x -j 0").exit_code, 2);
   std::ofstream(root_ + "/bad.yaml") << "zmpkit_batch: 1\ntrials: [a]\ngates:\n  max_error: 1\n";
   const CliRun bad = RunCli("report --batch " + root_ + "/bad.yaml --out " + root_ + "/x");
   EXPECT_EQ(bad.exit_code, 3);
