@@ -27,6 +27,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(viewer)  # zmpkit view (issue #7): linked by the cli
+add_subdirectory(reports)  # zmpkit_reports: batch reports (zmpkit report)
 add_subdirectory(cli)
 add_subdirectory(samples)
 

@@ -15,6 +15,7 @@ enum ExitCode : int {
   kBadInput = 3,           ///< an input could not be read or is invalid
   kOutputFailed = 4,       ///< an output could not be written
   kNoDisplay = 5,          ///< `zmpkit view`: no X display for the window (the headless --out needs none)
+  kTrialsAndGateFailed = 6,  ///< `zmpkit report`: some trials failed (3) and a gate failed on others (1)
   kInternalError = 70,     ///< a bug in zmpkit (EX_SOFTWARE)
 };
 

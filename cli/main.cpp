@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
       "Reads robot models (OpenHRP VRML97, URDF, MJCF) and walking logs, computes the reference\n"
       "ZMP (from the motion) and the actual ZMP (from foot force/torque sensors), and compares them.\n"
       "Exit codes: 0 success, 1 a quality gate failed, 2 usage error, 3 bad or unreadable input,\n"
-      "4 output not writable, 5 no display for a window (zmpkit view), 70 internal error.",
+      "4 output not writable, 5 no display for a window (zmpkit view), 6 some trials failed and a gate failed\n"
+      "(zmpkit report), 70 internal error.",
       "zmpkit"};
   app.set_version_flag("--version", std::string("zmpkit ") + ZMPKIT_VERSION);
   app.require_subcommand(1);
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   RegisterFiguresVerb(app, runner);
   RegisterVideoVerb(app, runner);
   RegisterViewVerb(app, runner);
+  RegisterReportVerb(app, runner);
 
   try {
     app.parse(argc, argv);

@@ -17,5 +17,6 @@ void RegisterAnalyzeVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit analy
 void RegisterFiguresVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit figures` (figures.cpp, lib/render)
 void RegisterVideoVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit video` (video.cpp, lib/render)
 void RegisterViewVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit view` (view.cpp, viewer/)
+void RegisterReportVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit report` (report.cpp, reports/)
 
 }  // namespace zmpkit::cli

@@ -26,6 +26,8 @@ packages=(
   clang libclang-rt-14-dev                      # libFuzzer targets of the importers (scripts/run-fuzzers.sh)
   libx11-dev                                    # zmpkit view's window (Xlib; viewer/x11_window.cpp only)
   xvfb xdotool x11-apps                         # tests: the viewer under a virtual X server, keys typed by xdotool, xwd screenshots
+  chromium chromium-driver python3              # tests: the report's site checked in headless Chromium (WebDriver, tests/reports/browser_check.py)
+  bc time                                       # bench/report_bench.sh: timing the report runs
 )
 
 missing=()
