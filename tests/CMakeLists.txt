@@ -108,7 +108,12 @@ zmpkit_add_test(reports_test SOURCES reports/reports_basics_test.cpp reports/rep
 # reports: `zmpkit report` over 50 generated trials, and the site in headless Chromium (Debian's
 # chromium and chromium-driver, driven by browser_check.py; skipped when absent). Screenshots land
 # in the build folder.
-zmpkit_add_test(report_cli_test SOURCES reports/report_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+# One ctest test for the whole program: its tests share one 50-trial campaign made once in
+# SetUpTestSuite, where a ctest test per gtest test (a process each) would make it nine times
+# (about 45 s in release, 10 min of CPU under ASan).
+add_executable(report_cli_test reports/report_cli_test.cpp)
+target_link_libraries(report_cli_test PRIVATE zmpkit_test_support nlohmann_json::nlohmann_json)
+add_test(NAME report_cli_test COMMAND report_cli_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_dependencies(report_cli_test zmpkit_cli)
 target_compile_definitions(report_cli_test PRIVATE
   ZMPKIT_BROWSER_CHECK="${CMAKE_CURRENT_SOURCE_DIR}/reports/browser_check.py"
