@@ -136,6 +136,13 @@ def main():
     if not chromedriver or not chromium:
         print("SKIP: chromium or chromedriver is not installed (Debian packages chromium, chromium-driver)")
         return 77
+    # chromedriver reaches Chromium's DevTools at ws://localhost:PORT: without a name for localhost
+    # (a bare chroot with no /etc/hosts, as debootstrap makes it) no session can start.
+    try:
+        socket.getaddrinfo("localhost", None)
+    except socket.gaierror:
+        print("SKIP: the name 'localhost' does not resolve (no /etc/hosts?): chromedriver needs it to reach Chromium")
+        return 77
     failures = []
     driver = Driver(chromedriver, chromium)
     try:

@@ -270,6 +270,7 @@ TEST_F(ReportCli, TheSiteWorksInHeadlessChromium) {
   const std::string output = Read(log);
   std::cout << output;
   ASSERT_TRUE(WIFEXITED(status)) << output;
+  if (WEXITSTATUS(status) == 77) GTEST_SKIP() << output;  // the script says what is missing
   EXPECT_EQ(WEXITSTATUS(status), 0) << output;
   EXPECT_TRUE(Contains(output, "index: 50 rows")) << output;
   EXPECT_TRUE(Contains(output, "checked 50 trial pages")) << output;
