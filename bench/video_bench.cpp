@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "walk_sample.h"
 #include "zmpkit/io/importer.h"
 #include "zmpkit/render/video.h"
 
@@ -16,23 +17,7 @@ namespace {
 using namespace zmpkit;
 using namespace zmpkit::render;
 
-struct Sample {
-  Trial trial;
-  ZmpAnalysis analysis;
-};
-
-const Sample& Walk() {
-  static const Sample sample = [] {
-    CollectingSink sink;
-    std::optional<ImportedTrial> imported =
-        ImportTrial(std::filesystem::path(ZMPKIT_SAMPLES_DIR) / "trials/walk4-stabilized", {}, sink);
-    if (!imported) throw std::runtime_error("cannot import walk4-stabilized");
-    std::optional<ZmpAnalysis> analysis = Analyze(imported->trial, AnalysisOptions{}, sink, "walk4-stabilized");
-    if (!analysis) throw std::runtime_error("cannot analyse walk4-stabilized");
-    return Sample{std::move(imported->trial), std::move(*analysis)};
-  }();
-  return sample;
-}
+using bench::Walk;  // walk_sample.h
 
 VideoOptions Options(VideoLayout layout, const std::string& preset) {
   VideoOptions options;
@@ -48,7 +33,7 @@ struct Prepared {
 
 // The walk's frame renderer and the schedule of all its frames.
 Prepared Prepare(const VideoOptions& options, CollectingSink& sink, std::string& error) {
-  const Sample& walk = Walk();
+  const bench::WalkSample& walk = Walk();
   Prepared prepared{VideoFrameRenderer::Create(walk.trial, walk.analysis, options, sink, "walk"), std::nullopt};
   prepared.schedule = ScheduleFrames(walk.analysis.t.front(), walk.analysis.t.back(), options, error);
   return prepared;

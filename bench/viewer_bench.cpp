@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "walk_sample.h"
 #include "zmpkit/io/importer.h"
 #include "zmpkit/viewer/frame_composer.h"
 #include "zmpkit/viewer/navigation.h"
@@ -22,26 +23,10 @@ namespace {
 using namespace zmpkit;
 using namespace zmpkit::viewer;
 
-struct Sample {
-  Trial trial;
-  ZmpAnalysis analysis;
-};
-
-const Sample& Walk() {
-  static const Sample sample = [] {
-    CollectingSink sink;
-    std::optional<ImportedTrial> imported =
-        ImportTrial(std::filesystem::path(ZMPKIT_SAMPLES_DIR) / "trials/walk4-stabilized", {}, sink);
-    if (!imported) throw std::runtime_error("cannot import walk4-stabilized");
-    std::optional<ZmpAnalysis> analysis = Analyze(imported->trial, AnalysisOptions{}, sink, "walk4-stabilized");
-    if (!analysis) throw std::runtime_error("cannot analyse walk4-stabilized");
-    return Sample{std::move(imported->trial), std::move(*analysis)};
-  }();
-  return sample;
-}
+using bench::Walk;  // walk_sample.h
 
 void SeekAndRedraw(benchmark::State& state) {
-  const Sample& walk = Walk();
+  const bench::WalkSample& walk = Walk();
   const Navigation navigation(walk.analysis);
   ComposerOptions options;
   options.width = static_cast<int>(state.range(0));

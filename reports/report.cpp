@@ -1,7 +1,6 @@
 #include "zmpkit/reports/report.h"
 
 #include <fstream>
-#include <sstream>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -14,13 +13,6 @@ namespace zmpkit::reports {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 bool WriteText(const fs::path& path, const std::string& text, DiagnosticSink& sink) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -41,7 +33,7 @@ std::optional<TrialResult> FindResult(const BatchTrial& trial, const fs::path& o
     std::error_code error;
     if (!fs::exists(file, error)) continue;
     std::string why;
-    std::optional<TrialResult> result = ResultFromJson(ReadText(file), why);
+    std::optional<TrialResult> result = ReadResultFile(file, why);
     if (!result) {
       problem = file.string() + ": " + why;
       continue;

@@ -4,7 +4,6 @@
 #include <exception>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -20,13 +19,6 @@ namespace zmpkit::reports {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // Written next to the target and renamed over it, so a killed job never leaves half a result
 // that a later run would trust.
@@ -166,7 +158,7 @@ JobOutcome RunTrialJob(const BatchTrial& trial, const JobSettings& settings, con
   std::error_code error;
   if (!settings.force && fs::exists(result_file, error)) {
     std::string why;
-    std::optional<TrialResult> saved = ResultFromJson(ReadText(result_file), why);
+    std::optional<TrialResult> saved = ReadResultFile(result_file, why);
     if (saved && StillValid(*saved, trial, settings_hash, folder)) {
       outcome.result = std::move(*saved);
       outcome.reused = true;

@@ -4,6 +4,8 @@
 #include "zmpkit/reports/trial_result.h"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -153,6 +155,17 @@ std::optional<TrialResult> ResultFromJson(const std::string& text, std::string& 
     error = std::string("not a valid trial result: ") + e.what();
     return std::nullopt;
   }
+}
+
+std::optional<TrialResult> ReadResultFile(const std::filesystem::path& path, std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = "cannot be read";
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ResultFromJson(text.str(), error);
 }
 
 }  // namespace zmpkit::reports

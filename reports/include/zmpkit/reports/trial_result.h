@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstddef>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <string>
@@ -99,5 +100,8 @@ struct TrialResult {
 std::string ResultToJson(const TrialResult& result);
 /// Parses ResultToJson's output; nullopt with `error` set for anything else.
 std::optional<TrialResult> ResultFromJson(const std::string& text, std::string& error);
+/// ResultFromJson of the file at `path` (a trial's result.json); nullopt with `error` when it cannot be
+/// read or parsed.
+std::optional<TrialResult> ReadResultFile(const std::filesystem::path& path, std::string& error);
 
 }  // namespace zmpkit::reports
