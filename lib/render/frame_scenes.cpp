@@ -189,14 +189,19 @@ std::pair<double, double> FrameScenes::PlotWindow(double t) const {
 double FrameScenes::width_mm() const { return options_.width_px / options_.dpi * 25.4; }
 double FrameScenes::height_mm() const { return options_.height_px / options_.dpi * 25.4; }
 
+Figure FrameScenes::FrameFigure(const char* name, double t, const char* view) const {
+  Figure figure;
+  figure.name = name;
+  figure.title = Title(a_, t, options_.time_in_title, view);
+  figure.width_mm = width_mm();
+  figure.height_mm = height_mm();
+  return figure;
+}
+
 Figure FrameScenes::TopView(double t) const {
   const std::span<const double> time(a_.t);
   const SampleInstant at = LocateInstant(time, t);
-  Figure figure;
-  figure.name = "top_view_frame";
-  figure.title = Title(a_, t, options_.time_in_title, "top view");
-  figure.width_mm = width_mm();
-  figure.height_mm = height_mm();
+  Figure figure = FrameFigure("top_view_frame", t, "top view");
   Panel& panel = figure.panels.emplace_back();
   panel.x_label = "x [m]";
   panel.y_label = "y [m]";
@@ -273,11 +278,7 @@ Figure FrameScenes::Plots(double t) const {
   const auto [w0, w1] = PlotWindow(t);
   const auto [first, end] = SamplesWithin(time, w0, w1);
 
-  Figure figure;
-  figure.name = "plots_frame";
-  figure.title = Title(a_, t, options_.time_in_title, "ZMP against time");
-  figure.width_mm = width_mm();
-  figure.height_mm = height_mm();
+  Figure figure = FrameFigure("plots_frame", t, "ZMP against time");
   const std::vector<Trace> traces = Traces(a_, /*with_com=*/false);
   for (int axis = 0; axis < 2; ++axis) {
     Panel& panel = figure.panels.emplace_back();
@@ -352,11 +353,7 @@ Figure FrameScenes::Forces(double t) const {
   const auto [w0, w1] = PlotWindow(t);
   const auto [first, end] = SamplesWithin(time, w0, w1);
 
-  Figure figure;
-  figure.name = "forces_frame";
-  figure.title = Title(a_, t, options_.time_in_title, "vertical foot forces");
-  figure.width_mm = width_mm();
-  figure.height_mm = height_mm();
+  Figure figure = FrameFigure("forces_frame", t, "vertical foot forces");
   Panel& panel = figure.panels.emplace_back();
   panel.x_label = "time [s]";
   panel.y_label = "F_z [N]";

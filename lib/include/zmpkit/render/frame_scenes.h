@@ -86,6 +86,9 @@ class FrameScenes {
   double height_mm() const;
 
  private:
+  /// An empty Figure of the frame's size named `name`, titled for the view at t.
+  Figure FrameFigure(const char* name, double t, const char* view) const;
+
   struct Range {
     double min{0.0}, max{0.0};
   };
