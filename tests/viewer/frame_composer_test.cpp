@@ -36,6 +36,12 @@ const Loaded& Masked() {
   return loaded;
 }
 
+// The composer of the masked walk at the default options (nullptr when Create refuses it).
+std::unique_ptr<FrameComposer> MaskedComposer(const Navigation& nav) {
+  CollectingSink sink;
+  return FrameComposer::Create(Masked().imported.trial, Masked().analysis, nav, {}, sink, "walk");
+}
+
 // How many pixels of `rect` differ between two RGBA images of the same size.
 std::size_t Differing(const render::Image& a, const render::Image& b, const PixelRect& rect) {
   std::size_t count = 0;
@@ -75,8 +81,7 @@ TEST(ViewerLayout, PartsTileTheFrameWithoutOverlap) {
 TEST(ViewerFrame, SameStateSamePixelsAndTheCursorChangesThem) {
   const Loaded& l = Masked();
   const Navigation nav(l.analysis);
-  CollectingSink sink;
-  std::unique_ptr<FrameComposer> composer = FrameComposer::Create(l.imported.trial, l.analysis, nav, {}, sink, "walk");
+  const std::unique_ptr<FrameComposer> composer = MaskedComposer(nav);
   ASSERT_TRUE(composer);
   ViewerState state;
   Seek(state, nav, 200);
@@ -146,8 +151,7 @@ TEST(ViewerFrame, ForcePlotShowsTheMaskedAndFlaggedIntervals) {
 TEST(ViewerFrame, ClicksOnTheSliderAndTimePlotsGiveTheTimesDrawnThere) {
   const Loaded& l = Masked();
   const Navigation nav(l.analysis);
-  CollectingSink sink;
-  std::unique_ptr<FrameComposer> composer = FrameComposer::Create(l.imported.trial, l.analysis, nav, {}, sink, "walk");
+  const std::unique_ptr<FrameComposer> composer = MaskedComposer(nav);
   ASSERT_TRUE(composer);
   ViewerState state;
   std::string error;
