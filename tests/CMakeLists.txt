@@ -91,6 +91,8 @@ add_dependencies(figures_cli_test zmpkit_cli)
 zmpkit_add_test(render3d_test SOURCES render/scene3d_test.cpp render/collada_mesh_test.cpp render/stand_in_shapes_test.cpp render/offscreen_renderer_test.cpp
   render/robot_figure_test.cpp LIBS zmpkit::render)
 target_include_directories(render3d_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/render's private headers
+# Pictures the 3-D tests draw for a person to look at go to the build tree, never the checkout.
+target_compile_definitions(render3d_test PRIVATE ZMPKIT_TEST_PICTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 
 # viewer (issue #7): navigation and keys on a hand-made analysis, the frame on the sample walk with
 # masked intervals, `zmpkit view` headless and its errors, and the window under Xvfb driven by

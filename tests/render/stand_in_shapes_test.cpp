@@ -140,7 +140,7 @@ TEST(StandInShapes, Jvrc1WithoutItsMeshesShowsItsPosture) {
   ASSERT_TRUE(renderer) << error;
   Image image;
   ASSERT_TRUE(renderer->Render(scene, &image)) << renderer->last_error();
-  WritePng(image, "jvrc1_stand_ins.png");  // in the test's working directory, to look at
+  EXPECT_TRUE(WritePng(image, std::filesystem::path(ZMPKIT_TEST_PICTURE_DIR) / "jvrc1_stand_ins.png"));  // to look at
   int top = kHeight, bottom = -1;
   const int bg[3] = {static_cast<int>(std::lround(scene.background.r * 255)),
                      static_cast<int>(std::lround(scene.background.g * 255)),
