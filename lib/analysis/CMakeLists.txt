@@ -13,6 +13,7 @@ target_sources(zmpkit_core PRIVATE
   metrics.cpp
   # the trial's motion and the two ZMPs
   sincos.cpp
+  kinematics_lanes.cpp
   motion.cpp
   reference_zmp.cpp
   actual_zmp.cpp
@@ -28,6 +29,10 @@ target_link_libraries(zmpkit_core PRIVATE nlohmann_json::nlohmann_json)
 # model), which leaves the filters' loops over samples scalar. The usual cost model vectorises
 # them across independent outputs; it never reorders a sum (no -ffast-math), so results are the
 # same to the bit.
-set_source_files_properties(butterworth.cpp savitzky_golay.cpp filters.cpp metrics.cpp sincos.cpp motion.cpp reference_zmp.cpp
+set_source_files_properties(butterworth.cpp savitzky_golay.cpp filters.cpp metrics.cpp sincos.cpp kinematics_lanes.cpp motion.cpp reference_zmp.cpp
   actual_zmp.cpp polygon.cpp support.cpp spikes.cpp comparisons.cpp
   TARGET_DIRECTORY zmpkit_core PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>")
+# The four-sample kinematics (kinematics_lanes.cpp) is loops of 3 and 9 over lane vectors: -O2 keeps
+# them as loops, with the vectors on the stack; -O3 unrolls them whole and keeps them in registers.
+# The same operations in the same order, so the same results.
+set_property(SOURCE kinematics_lanes.cpp TARGET_DIRECTORY zmpkit_core APPEND PROPERTY COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-O3>")

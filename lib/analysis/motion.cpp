@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/kinematics_lanes.h"
 #include "analysis/sincos.h"
 #include "zmpkit/core/assert.h"
 #include "zmpkit/core/frames.h"
@@ -90,98 +91,6 @@ std::optional<BaseSeries> ReadBase(const Trial& trial, const RobotModel& model, 
   return base;
 }
 
-// Two angular velocities or momenta side by side, as row vectors: row 0 from the smoothed
-// velocities, row 1 from the raw ones. A column holds one component of both, one SIMD register,
-// so every operation serves the two at once.
-using TwoRows = Eigen::Matrix<double, 2, 3>;
-
-// The links' spin Σ R I Rᵀ ω (each massive link's angular momentum about its own CoM). It needs
-// only angular velocities: ω_i = ω_parent + axis_W q̇ for a revolute joint, with
-// axis_W = R_WP (R_PJ axis_J) (turning about an axis leaves it in place). A pass of its own,
-// without the CoM velocities CalcLinkVelocities also makes. As rows, ωᵀ R Iᵀ Rᵀ = (R I Rᵀ ω)ᵀ:
-// the same products summed in the same order.
-class LinkSpins {
- public:
-  LinkSpins(const RobotModel& model, std::span<const int> massive_links) : w_WL_(model.links.size()) {
-    free_root_ = !model.links.empty() && model.links[0].joint.type == JointType::kFree;
-    for (std::size_t i = 1; i < model.links.size(); ++i) {
-      const zmpkit::Joint& joint = model.links[i].joint;
-      JointStep step{model.links[i].parent, -1, -1, 1.0, joint.X_PJ.R * joint.axis_J};
-      if (joint.type == JointType::kRevolute && joint.q_index >= 0) step.q_index = joint.q_index;
-      // An axis along one of the parent frame's (the rule in humanoid models) picks R's column:
-      // R e_k is exactly that column, the other products being zeros.
-      for (int k = 0; k < 3; ++k) {
-        if (std::abs(step.axis_P[k]) == 1.0 && step.axis_P.squaredNorm() == 1.0) {
-          step.axis_column = k;
-          step.axis_sign = step.axis_P[k];
-        }
-      }
-      joints_.push_back(step);
-    }
-    for (int link : massive_links) {
-      const Eigen::Matrix3d& I = model.links[static_cast<std::size_t>(link)].I_Lcom_L;
-      // Principal axes along the link frame's (as most models give them): multiplying by I is
-      // then scaling each component, the zeros' products adding nothing.
-      const bool principal = I(0, 1) == 0.0 && I(0, 2) == 0.0 && I(1, 0) == 0.0 && I(1, 2) == 0.0 && I(2, 0) == 0.0 &&
-                             I(2, 1) == 0.0;
-      bodies_.push_back({link, principal, I.diagonal().transpose(), I.transpose()});
-    }
-  }
-
-  // The spin for the poses in `data` (after CalcForwardKinematics), the base's angular velocities
-  // w_WB and each joint's two rates, rates(q_index) (a Vector2d).
-  template <typename Rates>
-  TwoRows operator()(const KinematicsData& data, const TwoRows& w_WB, Rates rates) {
-    if (w_WL_.empty()) return TwoRows::Zero();
-    w_WL_[0] = free_root_ ? w_WB : TwoRows::Zero();
-    for (std::size_t i = 1; i < w_WL_.size(); ++i) {
-      const JointStep& step = joints_[i - 1];
-      const TwoRows& w_WP = w_WL_[static_cast<std::size_t>(step.parent)];
-      if (step.q_index < 0) {
-        w_WL_[i] = w_WP;
-        continue;
-      }
-      const Eigen::Matrix3d& R_WP = data.X_WL[static_cast<std::size_t>(step.parent)].R;
-      const Eigen::RowVector3d axis_W =
-          step.axis_column >= 0 ? Eigen::RowVector3d(step.axis_sign * R_WP.col(step.axis_column).transpose())
-                                : Eigen::RowVector3d((R_WP * step.axis_P).transpose());
-      w_WL_[i].noalias() = w_WP + rates(step.q_index) * axis_W;
-    }
-    TwoRows total = TwoRows::Zero();
-    for (const Body& body : bodies_) {
-      const Eigen::Matrix3d& R = data.X_WL[static_cast<std::size_t>(body.link)].R;
-      const TwoRows w_L = w_WL_[static_cast<std::size_t>(body.link)] * R;
-      TwoRows momentum_L;
-      if (body.principal) {
-        momentum_L = w_L.array().rowwise() * body.principal_moments.array();
-      } else {
-        momentum_L.noalias() = w_L * body.inertia_transposed;
-      }
-      total.noalias() += momentum_L * R.transpose();
-    }
-    return total;
-  }
-
- private:
-  struct JointStep {
-    int parent;
-    int q_index;      // -1: the joint does not turn (fixed, prismatic, or not a coordinate)
-    int axis_column;  // k when axis_P = ±e_k, else -1
-    double axis_sign;
-    Eigen::Vector3d axis_P;
-  };
-  struct Body {
-    int link;
-    bool principal;
-    Eigen::RowVector3d principal_moments;
-    Eigen::Matrix3d inertia_transposed;
-  };
-  bool free_root_{false};
-  std::vector<JointStep> joints_;  // links 1, 2, ...
-  std::vector<Body> bodies_;
-  std::vector<TwoRows> w_WL_;
-};
-
 // rows(j, k) = columns(component[j], k): sample-major values one series per row. A block of
 // samples at a time, so that both sides are read and written in stretches.
 void CopyTransposed(const Eigen::MatrixXd& columns, std::span<const int> component, SeriesRows& rows) {
@@ -210,9 +119,12 @@ class ColumnBlock {
   SeriesRows::ColXpr col(Eigen::Index j) { return block_.col(j); }
   // The sample's values are unknown: NaN.
   void SetUnknown(Eigen::Index j) { block_.col(j).setConstant(kNaN); }
-  void StoreRotation(Eigen::Index j, const Eigen::Matrix3d& R) {
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) block_(3 * r + c, j) = R(r, c);
+  // Rows first_row .. first_row + rows() - 1 of four-lane output (KinematicsLanes), the first
+  // `count` lanes of each as samples j .. j + count - 1.
+  void SetLanes(Eigen::Index j, Eigen::Index count, const double* lanes) {
+    for (Eigen::Index r = 0; r < block_.rows(); ++r) {
+      std::copy_n(lanes + r * KinematicsLanes::kLanes, count, &block_(r, j));
+    }
   }
   // Writes the block's first `count` columns as samples first .. first + count - 1.
   void Flush(Eigen::Index first, Eigen::Index count) { out_->middleCols(first, count) = block_.leftCols(count); }
@@ -447,70 +359,80 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
 
   MotionBlocks blocks(motion);
 
-  KinematicsData data = MakeKinematicsData(model);
   // One sample per column (no channel when the model has no joints).
   const Eigen::MatrixXd* const q_logged = nq > 0 ? &q_channel->series.values() : nullptr;
-  // The block's joint positions, one sample per column, with their cosines and sines computed for
-  // the whole block in one vectorised pass (sincos.h) before the samples' forward kinematics.
-  Eigen::MatrixXd q_block(nq, kBlockSamples), cos_block(nq, kBlockSamples), sin_block(nq, kBlockSamples);
-  RigidTransform X_WB = DefaultBasePose(model);
-  LinkSpins link_spins(model, motion.links);
-  // The rates of the block's samples, one sample per column (read row by row, see ColumnBlock).
-  Eigen::MatrixXd rates_block(2 * nq, kBlockSamples);
-  // One sample into column j of the blocks; false when the sample is unknown.
-  auto sample = [&](Eigen::Index K, Eigen::Index j) {
-    bool known = q_block.col(j).allFinite();
-    if (!base->fixed) {
-      known = known && base->p.col(K).allFinite() && base->rpy.col(K).allFinite();
-      if (known) X_WB = RigidTransform{RpyToRotation(base->rpy.col(K)), base->p.col(K)};
+  // A block of samples, one per column, one coordinate per row (each row's four neighbouring samples
+  // are one KinematicsLanes lane vector): the joint positions with their cosines and sines (computed
+  // for the whole block in one vectorised pass, sincos.h), the rates (smoothed rows, then raw), and
+  // the base's pose and angular velocities.
+  using BlockRows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  BlockRows q_block = BlockRows::Zero(nq, kBlockSamples), cos_block = q_block, sin_block = q_block;
+  BlockRows rates_block = BlockRows::Zero(2 * nq, kBlockSamples);
+  BlockRows base_block = BlockRows::Zero(KinematicsLanes::kBaseRows, kBlockSamples);
+  if (base->fixed) {
+    // The root's own pose (its joint's X_PJ, which KinematicsLanes takes for a root that is not
+    // free) and no turning: the rows stay as set here.
+    const RigidTransform X_WB = DefaultBasePose(model);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) base_block.row(3 * r + c).setConstant(X_WB.R(r, c));
+      base_block.row(9 + r).setConstant(X_WB.p(r));
     }
-    if (!known) return false;
-    const auto column = [&](const Eigen::MatrixXd& m) {
-      return std::span<const double>(m.col(j).data(), static_cast<std::size_t>(nq));
-    };
-    CalcForwardKinematics(model, X_WB, column(q_block), column(cos_block), column(sin_block), data);
-    for (Eigen::Index b = 0; b < nb; ++b) {
-      const auto link = static_cast<std::size_t>(motion.links[static_cast<std::size_t>(b)]);
-      blocks.link_coms.col(j).segment<3>(3 * b) = data.p_WLcom[link];
-    }
-    blocks.com.col(j) = data.p_WCom;
-    for (std::size_t f = 0; f < motion.feet.size(); ++f) {
-      const FootGeometry& foot = motion.feet[f];
-      const RigidTransform X_WS = CalcSensorPose(model, data, model.sensors[static_cast<std::size_t>(foot.sensor_index)]);
-      blocks.feet[f].p_WS.col(j) = X_WS.p;
-      blocks.feet[f].R_WS.StoreRotation(j, X_WS.R);
-      if (foot.sole_index >= 0) {
-        const RigidTransform X_WF = CalcSolePose(model, data, model.soles[static_cast<std::size_t>(foot.sole_index)]);
-        blocks.feet[f].p_WF.col(j) = X_WF.p;
-        blocks.feet[f].R_WF.StoreRotation(j, X_WF.R);
-      }
-    }
-    // The links' spin needs velocities: smoothed and raw. A sample whose rates are unknown (the
-    // ends of a masked run) keeps NaN.
-    TwoRows w_WB = TwoRows::Zero();
-    if (!base->fixed) {
-      const RpyRateToAngularVelocity angular_velocity(base->rpy.col(K));
-      w_WB.row(0) = angular_velocity(rpy_dot.col(K)).transpose();
-      w_WB.row(1) = angular_velocity(rpy_dot_raw.col(K)).transpose();
-    }
-    const TwoRows spin = link_spins(data, w_WB, [&](int q_index) {
-      return Eigen::Vector2d(rates_block(q_index, j), rates_block(nq + q_index, j));
-    });
-    blocks.spin.col(j) = spin.row(0).transpose();
-    blocks.spin_raw.col(j) = spin.row(1).transpose();
-    return true;
+  }
+  std::vector<LaneFoot> lane_feet;
+  for (const FootGeometry& foot : motion.feet) lane_feet.push_back({foot.sensor_index, foot.sole_index});
+  KinematicsLanes lanes(model, motion.links, lane_feet);
+  std::vector<double> lane_out(lanes.output_rows() * KinematicsLanes::kLanes);
+  std::vector<unsigned char> known(kBlockSamples);
+  const auto rows_at = [](const BlockRows& m, Eigen::Index j) {
+    return LaneRows{m.data() + j, static_cast<std::size_t>(kBlockSamples)};
   };
   for (Eigen::Index first = 0; first < N; first += kBlockSamples) {
     const Eigen::Index count = std::min(kBlockSamples, N - first);
     rates_block.topLeftCorner(nq, count) = qdot.middleCols(first, count);
     rates_block.bottomLeftCorner(nq, count) = qdot_raw.middleCols(first, count);
-    for (Eigen::Index j = 0; j < count; ++j) {
-      for (Eigen::Index i = 0; i < nq; ++i) q_block(i, j) = (*q_logged)((*q_component)[static_cast<std::size_t>(i)], first + j);
+    for (Eigen::Index i = 0; i < nq; ++i) {
+      const Eigen::Index component = (*q_component)[static_cast<std::size_t>(i)];
+      for (Eigen::Index j = 0; j < count; ++j) q_block(i, j) = (*q_logged)(component, first + j);
     }
-    const auto values = static_cast<std::size_t>(nq * count);
+    const auto values = static_cast<std::size_t>(q_block.size());
     SinCos({q_block.data(), values}, {sin_block.data(), values}, {cos_block.data(), values});
     for (Eigen::Index j = 0; j < count; ++j) {
-      if (sample(first + j, j)) {
+      const Eigen::Index K = first + j;
+      bool sample_known = q_block.col(j).allFinite();
+      if (!base->fixed) {
+        sample_known = sample_known && base->p.col(K).allFinite() && base->rpy.col(K).allFinite();
+        // An unknown base gives NaN through every pose of the sample, which is then unknown anyway.
+        const Eigen::Matrix3d R_WB = RpyToRotation(base->rpy.col(K));
+        const RpyRateToAngularVelocity angular_velocity(base->rpy.col(K));
+        const Eigen::Vector3d w_WB = angular_velocity(rpy_dot.col(K)), w_WB_raw = angular_velocity(rpy_dot_raw.col(K));
+        for (int r = 0; r < 3; ++r) {
+          for (int c = 0; c < 3; ++c) base_block(3 * r + c, j) = R_WB(r, c);
+          base_block(9 + r, j) = base->p(r, K);
+          base_block(12 + r, j) = w_WB(r);
+          base_block(15 + r, j) = w_WB_raw(r);
+        }
+      }
+      known[static_cast<std::size_t>(j)] = sample_known;
+    }
+    for (Eigen::Index j = 0; j < count; j += KinematicsLanes::kLanes) {
+      lanes.Compute(rows_at(q_block, j), rows_at(cos_block, j), rows_at(sin_block, j), rows_at(rates_block, j),
+                    rows_at(base_block, j), lane_out.data());
+      const Eigen::Index in_block = std::min<Eigen::Index>(KinematicsLanes::kLanes, count - j);
+      const auto lanes_from = [&](std::size_t row) { return lane_out.data() + row * KinematicsLanes::kLanes; };
+      blocks.link_coms.SetLanes(j, in_block, lanes_from(lanes.link_com_row(0)));
+      blocks.com.SetLanes(j, in_block, lanes_from(lanes.com_row()));
+      blocks.spin.SetLanes(j, in_block, lanes_from(lanes.spin_row(0)));
+      blocks.spin_raw.SetLanes(j, in_block, lanes_from(lanes.spin_row(1)));
+      for (std::size_t f = 0; f < blocks.feet.size(); ++f) {
+        const std::size_t row = lanes.foot_row(f);
+        blocks.feet[f].p_WS.SetLanes(j, in_block, lanes_from(row));
+        blocks.feet[f].R_WS.SetLanes(j, in_block, lanes_from(row + 3));
+        blocks.feet[f].p_WF.SetLanes(j, in_block, lanes_from(row + 12));
+        blocks.feet[f].R_WF.SetLanes(j, in_block, lanes_from(row + 15));
+      }
+    }
+    for (Eigen::Index j = 0; j < count; ++j) {
+      if (known[static_cast<std::size_t>(j)]) {
         motion.valid[static_cast<std::size_t>(first + j)] = 1;
         continue;
       }

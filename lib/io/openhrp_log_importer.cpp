@@ -4,6 +4,7 @@
 // - grxui_csv: OpenHRP3 GrxUI's CSV export: "Software Version, ..." header lines, a name row
 //   (time, WAIST.translation[0], ..., RLEG_HIP_R.angle, lfsensor.force[0], ...), then rows.
 
+#include <charconv>
 #include <map>
 #include <regex>
 
@@ -125,7 +126,9 @@ class OpenHrpLogImporter final : public Importer {
       const std::string kind = m[1], axis = m[2], index = m[3];
       const std::string lower_axis = axis.empty() ? "" : std::string(1, static_cast<char>(std::tolower(axis[0])));
       const auto sensor_name = [&](const std::string& i) {
-        const std::size_t n = i.empty() ? 0 : std::stoul(i);
+        // An index too long for size_t names no listed sensor either (from_chars, unlike stoul, does not throw).
+        std::size_t n = 0;
+        if (!i.empty() && std::from_chars(i.data(), i.data() + i.size(), n).ec != std::errc()) n = sensors.size();
         return n < sensors.size() ? sensors[n] : "fsensor" + (i.empty() ? std::string("0") : i);
       };
       if (kind == "JA") add("JA", Role::kJointPositions, "", "", index);

@@ -37,6 +37,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -250,8 +251,10 @@ int MjcfReader::LocateError(const std::string& error) const {
   std::smatch match;
   static const std::regex line_pattern(R"([Ll]ine(?: number)?\s*=?\s*(\d+))");
   if (std::regex_search(error, match, line_pattern)) {
-    const int line = std::stoi(match[1].str());
-    if (line > 0) return line;
+    // from_chars: a line number too long for int is no line (stoi would throw out of the error path).
+    int line = 0;
+    const std::string digits = match[1].str();
+    if (std::from_chars(digits.data(), digits.data() + digits.size(), line).ec == std::errc() && line > 0) return line;
   }
   static const std::regex name_pattern(R"(Object name = ([^,\n]+),)");
   if (std::regex_search(error, match, name_pattern)) {
@@ -259,8 +262,10 @@ int MjcfReader::LocateError(const std::string& error) const {
   }
   static const std::regex sensor_pattern(R"(in sensor '[^']*' \(id = (\d+)\))");
   if (std::regex_search(error, match, sensor_pattern)) {
-    const std::size_t id = std::stoul(match[1].str());
-    if (id < sensor_lines_.size()) return sensor_lines_[id];
+    std::size_t id = 0;
+    const std::string digits = match[1].str();
+    if (std::from_chars(digits.data(), digits.data() + digits.size(), id).ec == std::errc() && id < sensor_lines_.size())
+      return sensor_lines_[id];
   }
   return 0;
 }

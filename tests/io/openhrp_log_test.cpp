@@ -34,6 +34,18 @@ TEST(OpenHrpLog, PercentHeaderLabelsAt200Hz) {
   EXPECT_EQ(trial.Find(Role::kBaseRpy)->series.component_names(), (std::vector<std::string>{"roll", "pitch", "yaw"}));
 }
 
+// Found by fuzz_openhrp_log: an index too long for size_t threw std::out_of_range out of the importer.
+TEST(OpenHrpLog, SensorIndexTooLongForAnIntegerNamesItsOwnSensor) {
+  const std::string index = "123456789012345678901234567890";
+  const auto path = WriteFile(FreshDir() / "walk.log", "% FX" + index + " FY" + index + " FZ" + index + "\n0 0 300\n0 0 310\n");
+  CollectingSink sink;
+  auto imported = ImportTrial(path, {}, sink);
+  ASSERT_TRUE(imported) << AllText(sink);
+  const Channel* force = imported->trial.Find(Role::kFootForce, "fsensor" + index);
+  ASSERT_TRUE(force) << AllText(sink);
+  EXPECT_EQ(force->series.value(2, 1), 310);  // (component, sample)
+}
+
 TEST(GrxuiCsv, HeaderLinesNamesRowAxisAngleRoot) {
   const auto path = WriteFile(FreshDir() / "robot.csv",
                               "Software Version, 0.3.1.0\nHeader Size[byte], 200\nSimulation Total Time[s], 1.0\n"

@@ -8,31 +8,20 @@
 
 #include <gtest/gtest.h>
 
+#include "support/random_tree.h"
 #include "zmpkit/core/units.h"
 
 namespace zmpkit {
 namespace {
+
+using testing::MakeLink;
+using testing::RandomTree;
 
 constexpr double kTol = 1e-12;
 
 Eigen::Matrix3d BoxInertia(double m, const Eigen::Vector3d& size) {
   const double x2 = size.x() * size.x(), y2 = size.y() * size.y(), z2 = size.z() * size.z();
   return Eigen::Vector3d(m * (y2 + z2) / 12, m * (x2 + z2) / 12, m * (x2 + y2) / 12).asDiagonal();
-}
-
-Link MakeLink(std::string name, int parent, JointType type, const Eigen::Vector3d& p_PJ, const Eigen::Vector3d& axis,
-              int q_index, double mass, const Eigen::Vector3d& com) {
-  Link link;
-  link.name = std::move(name);
-  link.parent = parent;
-  link.joint.name = link.name + "_joint";
-  link.joint.type = type;
-  link.joint.X_PJ = RigidTransform::FromTranslation(p_PJ);
-  link.joint.axis_J = axis.normalized();
-  link.joint.q_index = q_index;
-  link.mass = mass;
-  link.p_LLcom = com;
-  return link;
 }
 
 // A single free box: mass 2 kg, 0.2 x 0.1 x 0.4 m, its CoM 0.05 m above the link origin.
@@ -128,30 +117,6 @@ TEST(KinematicsTest, PrismaticJointSlidesAlongItsAxis) {
 // ---------------------------------------------------------------------------------------------
 // Random trees against a naive reference: Eigen::Isometry3d products and AngleAxis for every
 // joint, no fast paths, and velocities by central differences.
-
-RobotModel RandomTree(std::mt19937& rng, int links) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::uniform_int_distribution<int> kind(0, 9);
-  const std::vector<Eigen::Vector3d> axes{Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
-                                          -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),  -Eigen::Vector3d::UnitZ()};
-  RobotModel model;
-  model.links.push_back(MakeLink("root", -1, JointType::kFree, {0, 0, 0}, {0, 0, 1}, -1, 5.0, {u(rng), u(rng), u(rng)}));
-  int nq = 0;
-  for (int i = 1; i < links; ++i) {
-    std::uniform_int_distribution<int> parent(0, i - 1);
-    const int k = kind(rng);
-    const JointType type = k == 0 ? JointType::kFixed : k == 1 ? JointType::kPrismatic : JointType::kRevolute;
-    const Eigen::Vector3d axis = k < 6 ? axes[static_cast<std::size_t>(k)] : Eigen::Vector3d(u(rng), u(rng), u(rng));
-    Link link = MakeLink("l" + std::to_string(i), parent(rng), type, {u(rng), u(rng), u(rng)}, axis,
-                         type == JointType::kFixed ? -1 : nq++, 0.1 + std::abs(u(rng)), {u(rng), u(rng), u(rng)});
-    if (k % 2 == 0) link.joint.X_PJ.R = RpyToRotation(u(rng), u(rng), u(rng));
-    if (k % 3 == 0) link.joint.X_JL = {RpyToRotation(u(rng), u(rng), u(rng)), {u(rng), u(rng), u(rng)}};
-    const Eigen::Matrix3d A = Eigen::Matrix3d::Random();
-    link.I_Lcom_L = A * A.transpose();
-    model.links.push_back(std::move(link));
-  }
-  return model;
-}
 
 std::vector<Eigen::Isometry3d> NaiveForwardKinematics(const RobotModel& model, const Eigen::Isometry3d& X_WB,
                                                       const std::vector<double>& q) {

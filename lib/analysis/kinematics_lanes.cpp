@@ -1,0 +1,285 @@
+#include "analysis/kinematics_lanes.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "analysis/vector_clones.h"
+#include "zmpkit/core/assert.h"
+#include "zmpkit/model/kinematics.h"
+
+namespace zmpkit {
+namespace {
+
+using lanes_detail::Model;
+using lanes_detail::Step;
+
+constexpr std::size_t kL = KinematicsLanes::kLanes;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// A link's rows in the work area: R (0-8), p (9-11), ω smoothed (12-14), ω raw (15-17).
+constexpr std::size_t kLinkRows = 18;
+
+#define ZMPKIT_LANES_INLINE inline __attribute__((always_inline))
+
+void CopyMatrix(const Eigen::Matrix3d& from, double* to) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) to[3 * r + c] = from(r, c);
+}
+void CopyVector(const Eigen::Vector3d& from, double* to) {
+  for (int r = 0; r < 3; ++r) to[r] = from(r);
+}
+
+lanes_detail::Attached Attach(int link, const RigidTransform& X_LA) {
+  lanes_detail::Attached a{link, {}, {}};
+  CopyMatrix(X_LA.R, a.R);
+  CopyVector(X_LA.p, a.p);
+  return a;
+}
+
+// Helpers on Double4 lanes take and give them through references (vector_clones.h: a vector's ABI
+// differs between the clones) and are always inlined into the clone that calls them.
+ZMPKIT_LANES_INLINE void Load(Double4& v, const double* p) { std::memcpy(&v, p, sizeof v); }
+ZMPKIT_LANES_INLINE void Store(double* p, const Double4& v) { std::memcpy(p, &v, sizeof v); }
+ZMPKIT_LANES_INLINE void Broadcast(Double4& v, double x) { v = Double4{x, x, x, x}; }
+
+// out = A B, A lanes, B constant (3x3 row-major each).
+ZMPKIT_LANES_INLINE void TimesConstant(const Double4* A, const double* B, Double4* out) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out[3 * r + c] = A[3 * r] * B[c] + A[3 * r + 1] * B[3 + c] + A[3 * r + 2] * B[6 + c];
+}
+// out = p + A v, A lanes, v constant.
+ZMPKIT_LANES_INLINE void PlusTimesConstant(const Double4* p, const Double4* A, const double* v, Double4* out) {
+  for (int r = 0; r < 3; ++r) out[r] = p[r] + (A[3 * r] * v[0] + A[3 * r + 1] * v[1] + A[3 * r + 2] * v[2]);
+}
+
+// R ← R · Rot(θ) about the link frame's third axis besides A and B: columns A and B blend. The
+// columns are template arguments so that R's lanes stay in registers (an index known only at run
+// time would put them on the stack).
+template <int A, int B>
+ZMPKIT_LANES_INLINE void BlendColumns(Double4* R, const Double4& c, const Double4& s) {
+  for (int r = 0; r < 3; ++r) {
+    const Double4 col_a = R[3 * r + A], col_b = R[3 * r + B];
+    R[3 * r + A] = c * col_a + s * col_b;
+    R[3 * r + B] = c * col_b - s * col_a;
+  }
+}
+
+// R ← R · Rot(axis_kind, θ) for an axis along a link-frame axis.
+ZMPKIT_LANES_INLINE void RotateAboutLinkAxis(Double4* R, signed char kind, const Double4& c, const Double4& sin_angle) {
+  const Double4 s = kind > 0 ? sin_angle : -sin_angle;
+  switch (kind > 0 ? kind : -kind) {
+    case 1: BlendColumns<1, 2>(R, c, s); break;  // about x: y and z turn
+    case 2: BlendColumns<2, 0>(R, c, s); break;  // about y: z and x turn
+    default: BlendColumns<0, 1>(R, c, s); break;  // about z: x and y turn
+  }
+}
+
+// R ← R · Rot(axis, θ) for a general unit axis (Rodrigues: c I + s [a]× + (1 − c) a aᵀ).
+ZMPKIT_LANES_INLINE void RotateAboutAxis(Double4* R, const double* axis, const Double4& c, const Double4& s) {
+  const Double4 one_minus_c = 1.0 - c;
+  Double4 M[9];
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) M[3 * r + k] = one_minus_c * (axis[r] * axis[k]);
+  for (int r = 0; r < 3; ++r) M[4 * r] += c;
+  M[1] -= s * axis[2]; M[3] += s * axis[2];
+  M[2] += s * axis[1]; M[6] -= s * axis[1];
+  M[5] -= s * axis[0]; M[7] += s * axis[0];
+  Double4 out[9];
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) out[3 * r + k] = R[3 * r] * M[k] + R[3 * r + 1] * M[3 + k] + R[3 * r + 2] * M[6 + k];
+  for (int i = 0; i < 9; ++i) R[i] = out[i];
+}
+
+// The link's angular momentum about its CoM, R I Rᵀ ω, added to `total`.
+ZMPKIT_LANES_INLINE void AddSpin(const Step& step, const Double4* R, const Double4* w, Double4* total) {
+  Double4 w_L[3], h_L[3];
+  for (int c = 0; c < 3; ++c) w_L[c] = R[c] * w[0] + R[3 + c] * w[1] + R[6 + c] * w[2];  // Rᵀ ω
+  if (step.principal) {
+    for (int c = 0; c < 3; ++c) h_L[c] = step.I[4 * c] * w_L[c];
+  } else {
+    for (int r = 0; r < 3; ++r) h_L[r] = step.I[3 * r] * w_L[0] + step.I[3 * r + 1] * w_L[1] + step.I[3 * r + 2] * w_L[2];
+  }
+  for (int r = 0; r < 3; ++r) total[r] += R[3 * r] * h_L[0] + R[3 * r + 1] * h_L[1] + R[3 * r + 2] * h_L[2];
+}
+
+// A frame attached to a link, from the link's pose in the work area: its p (3 rows) and R (9) to `out`.
+ZMPKIT_LANES_INLINE void StoreAttached(const lanes_detail::Attached& a, const double* work, double* out) {
+  const double* link = work + static_cast<std::size_t>(a.link) * kLinkRows * kL;
+  Double4 R[9], p[3], R_WA[9], p_WA[3];
+  for (int i = 0; i < 9; ++i) Load(R[i], link + i * kL);
+  for (int i = 0; i < 3; ++i) Load(p[i], link + (9 + i) * kL);
+  PlusTimesConstant(p, R, a.p, p_WA);
+  TimesConstant(R, a.R, R_WA);
+  for (int i = 0; i < 3; ++i) Store(out + i * kL, p_WA[i]);
+  for (int i = 0; i < 9; ++i) Store(out + (3 + i) * kL, R_WA[i]);
+}
+
+ZMPKIT_VECTOR_CLONES void Pass(const Model& model, double* work, LaneRows q, LaneRows cos_q, LaneRows sin_q,
+                               LaneRows rates, LaneRows base, std::size_t nq, double* out) {
+  Double4 mass_moment[3] = {}, spin[3] = {}, spin_raw[3] = {};
+  const std::size_t com_row = 3 * model.massive_links;
+  for (std::size_t i = 0; i < model.steps.size(); ++i) {
+    const Step& step = model.steps[i];
+    double* link = work + i * kLinkRows * kL;
+    Double4 R[9], p[3], w[3], w_raw[3];
+    if (i == 0) {
+      if (model.free_root) {
+        for (int k = 0; k < 9; ++k) Load(R[k], base.row(static_cast<std::size_t>(k)));
+        for (int k = 0; k < 3; ++k) Load(p[k], base.row(static_cast<std::size_t>(9 + k)));
+        for (int k = 0; k < 3; ++k) Load(w[k], base.row(static_cast<std::size_t>(12 + k)));
+        for (int k = 0; k < 3; ++k) Load(w_raw[k], base.row(static_cast<std::size_t>(15 + k)));
+      } else {
+        for (int k = 0; k < 9; ++k) Broadcast(R[k], model.root_R[k]);
+        for (int k = 0; k < 3; ++k) Broadcast(p[k], model.root_p[k]);
+        for (int k = 0; k < 3; ++k) Broadcast(w[k], 0.0), Broadcast(w_raw[k], 0.0);
+      }
+    } else {
+      const double* parent = work + static_cast<std::size_t>(step.parent) * kLinkRows * kL;
+      Double4 R_WP[9], p_WP[3];
+      for (int k = 0; k < 9; ++k) Load(R_WP[k], parent + k * kL);
+      for (int k = 0; k < 3; ++k) Load(p_WP[k], parent + (9 + k) * kL);
+      for (int k = 0; k < 3; ++k) Load(w[k], parent + (12 + k) * kL);
+      for (int k = 0; k < 3; ++k) Load(w_raw[k], parent + (15 + k) * kL);
+      PlusTimesConstant(p_WP, R_WP, step.p_PJ, p);
+      if (step.rotated_PJ) {
+        TimesConstant(R_WP, step.R_PJ, R);
+      } else {
+        for (int k = 0; k < 9; ++k) R[k] = R_WP[k];
+      }
+      if (step.type == JointType::kRevolute) {
+        const auto index = static_cast<std::size_t>(step.q_index);
+        Double4 c, s;
+        Load(c, cos_q.row(index));
+        Load(s, sin_q.row(index));
+        if (step.axis_kind != 0) {
+          RotateAboutLinkAxis(R, step.axis_kind, c, s);
+        } else {
+          RotateAboutAxis(R, step.axis_J, c, s);
+        }
+        // ω = ω_parent + axis_W q̇, axis_W = R_WP axis_P.
+        Double4 rate, rate_raw;
+        Load(rate, rates.row(index));
+        Load(rate_raw, rates.row(nq + index));
+        for (int r = 0; r < 3; ++r) {
+          const Double4 axis_W = R_WP[3 * r] * step.axis_P[0] + R_WP[3 * r + 1] * step.axis_P[1] + R_WP[3 * r + 2] * step.axis_P[2];
+          w[r] += rate * axis_W;
+          w_raw[r] += rate_raw * axis_W;
+        }
+      } else if (step.type == JointType::kPrismatic) {
+        Double4 qi;
+        Load(qi, q.row(static_cast<std::size_t>(step.q_index)));
+        for (int r = 0; r < 3; ++r) {
+          p[r] += R[3 * r] * (step.axis_J[0] * qi) + R[3 * r + 1] * (step.axis_J[1] * qi) + R[3 * r + 2] * (step.axis_J[2] * qi);
+        }
+      }
+    }
+    if (step.has_X_JL) {
+      Double4 p_next[3], R_next[9];
+      PlusTimesConstant(p, R, step.p_JL, p_next);
+      TimesConstant(R, step.R_JL, R_next);
+      for (int k = 0; k < 3; ++k) p[k] = p_next[k];
+      for (int k = 0; k < 9; ++k) R[k] = R_next[k];
+    }
+    for (int k = 0; k < 9; ++k) Store(link + k * kL, R[k]);
+    for (int k = 0; k < 3; ++k) Store(link + (9 + k) * kL, p[k]);
+    for (int k = 0; k < 3; ++k) Store(link + (12 + k) * kL, w[k]);
+    for (int k = 0; k < 3; ++k) Store(link + (15 + k) * kL, w_raw[k]);
+    if (step.massive_slot < 0) continue;
+    Double4 p_com[3];
+    PlusTimesConstant(p, R, step.p_LLcom, p_com);
+    double* com_out = out + 3 * static_cast<std::size_t>(step.massive_slot) * kL;
+    for (int k = 0; k < 3; ++k) {
+      Store(com_out + k * kL, p_com[k]);
+      mass_moment[k] += step.mass * p_com[k];
+    }
+    AddSpin(step, R, w, spin);
+    AddSpin(step, R, w_raw, spin_raw);
+  }
+  for (int k = 0; k < 3; ++k) {
+    Double4 com;
+    if (model.total_mass > 0) {
+      com = mass_moment[k] / model.total_mass;
+    } else {
+      Broadcast(com, kNaN);
+    }
+    Store(out + (com_row + k) * kL, com);
+    Store(out + (com_row + 3 + k) * kL, spin[k]);
+    Store(out + (com_row + 6 + k) * kL, spin_raw[k]);
+  }
+  double* foot_out = out + (com_row + 9) * kL;
+  for (const lanes_detail::Foot& foot : model.feet) {
+    StoreAttached(foot.sensor, work, foot_out);
+    if (foot.has_sole) {
+      StoreAttached(foot.sole, work, foot_out + 12 * kL);
+    } else {
+      for (std::size_t k = 12 * kL; k < 24 * kL; ++k) foot_out[k] = kNaN;
+    }
+    foot_out += 24 * kL;
+  }
+}
+
+}  // namespace
+
+KinematicsLanes::KinematicsLanes(const RobotModel& model, std::vector<int> massive_links, std::vector<LaneFoot> feet) {
+  model_.free_root = !model.links.empty() && model.links[0].joint.type == JointType::kFree;
+  const RigidTransform root = model.links.empty() ? RigidTransform{} : model.links[0].joint.X_PJ;
+  CopyMatrix(root.R, model_.root_R);
+  CopyVector(root.p, model_.root_p);
+  model_.massive_links = massive_links.size();
+  // The scalar pass's classification of each joint axis (axis-aligned or general), used as it is.
+  const KinematicsData scalar = MakeKinematicsData(model);
+  for (std::size_t i = 0; i < model.links.size(); ++i) {
+    const Link& link = model.links[i];
+    const Joint& joint = link.joint;
+    Step step{};
+    CopyMatrix(joint.X_PJ.R, step.R_PJ);
+    CopyVector(joint.X_PJ.p, step.p_PJ);
+    CopyVector(joint.axis_J, step.axis_J);
+    CopyVector(joint.X_PJ.R * joint.axis_J, step.axis_P);
+    CopyMatrix(joint.X_JL.R, step.R_JL);
+    CopyVector(joint.X_JL.p, step.p_JL);
+    CopyVector(link.p_LLcom, step.p_LLcom);
+    CopyMatrix(link.I_Lcom_L, step.I);
+    step.mass = link.mass;
+    step.parent = link.parent;
+    step.q_index = joint.q_index;
+    step.massive_slot = -1;
+    step.type = joint.type;
+    step.axis_kind = scalar.steps[i].axis_kind;
+    step.rotated_PJ = !joint.X_PJ.R.isIdentity(0.0);
+    step.has_X_JL = !joint.X_JL.R.isIdentity(0.0) || !joint.X_JL.p.isZero(0.0);
+    const Eigen::Matrix3d& I = link.I_Lcom_L;
+    step.principal = I(0, 1) == 0.0 && I(0, 2) == 0.0 && I(1, 0) == 0.0 && I(1, 2) == 0.0 && I(2, 0) == 0.0 && I(2, 1) == 0.0;
+    // A joint that turns must have its coordinate; one without (a locked joint) moves nothing.
+    if ((step.type == JointType::kRevolute || step.type == JointType::kPrismatic) && step.q_index < 0) {
+      step.type = JointType::kFixed;
+    }
+    ZMPKIT_DEMAND(i == 0 || (step.parent >= 0 && static_cast<std::size_t>(step.parent) < i));
+    model_.steps.push_back(step);
+  }
+  for (std::size_t b = 0; b < massive_links.size(); ++b) {
+    const int link = massive_links[b];
+    ZMPKIT_DEMAND(link >= 0 && static_cast<std::size_t>(link) < model.links.size());
+    model_.steps[static_cast<std::size_t>(link)].massive_slot = static_cast<int>(b);
+  }
+  model_.total_mass = model.TotalMass();
+  model_.nq = static_cast<std::size_t>(model.nq());
+  for (const LaneFoot& foot : feet) {
+    ZMPKIT_DEMAND(foot.sensor_index >= 0 && static_cast<std::size_t>(foot.sensor_index) < model.sensors.size());
+    const Sensor& sensor = model.sensors[static_cast<std::size_t>(foot.sensor_index)];
+    lanes_detail::Foot f{Attach(sensor.link, sensor.X_LS), foot.sole_index >= 0, {}};
+    if (f.has_sole) {
+      ZMPKIT_DEMAND(static_cast<std::size_t>(foot.sole_index) < model.soles.size());
+      const Sole& sole = model.soles[static_cast<std::size_t>(foot.sole_index)];
+      f.sole = Attach(sole.link, sole.X_LF);
+    }
+    model_.feet.push_back(f);
+  }
+  work_.assign(model.links.size() * kLinkRows * kLanes, 0.0);
+}
+
+void KinematicsLanes::Compute(LaneRows q, LaneRows cos_q, LaneRows sin_q, LaneRows rates, LaneRows base, double* out) {
+  Pass(model_, work_.data(), q, cos_q, sin_q, rates, base, model_.nq, out);
+}
+
+}  // namespace zmpkit

@@ -1,0 +1,184 @@
+// The four-sample kinematics of the analysis (lib/analysis/kinematics_lanes.h) against the scalar
+// forward pass and velocities of zmpkit/model/kinematics.h, one sample at a time, on random trees
+// (every kind of joint, rotated joint frames, joint-to-link offsets, full inertias), with a free
+// root and with a fixed one.
+
+#include "analysis/kinematics_lanes.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "support/random_tree.h"
+#include "zmpkit/core/frames.h"
+#include "zmpkit/model/kinematics.h"
+
+namespace zmpkit {
+namespace {
+
+constexpr std::size_t kLanes = KinematicsLanes::kLanes;
+constexpr double kTol = 1e-12;
+
+// Four samples' inputs, laid out as KinematicsLanes reads them (one quantity per row, a lane per sample).
+struct LaneInputs {
+  std::size_t nq;
+  std::vector<double> q, cos_q, sin_q, rates, base;
+  explicit LaneInputs(std::size_t coordinates)
+      : nq(coordinates), q(nq * kLanes), cos_q(nq * kLanes), sin_q(nq * kLanes), rates(2 * nq * kLanes),
+        base(KinematicsLanes::kBaseRows * kLanes) {}
+  LaneRows Rows(const std::vector<double>& v) const { return {v.data(), kLanes}; }
+};
+
+// The scalar kinematics of one sample: the poses, and the links' angular velocities for one set of
+// rates; the spin Σ R I Rᵀ ω over `massive` links.
+struct ScalarSample {
+  KinematicsData data;
+  Eigen::Vector3d spin[2];
+};
+
+ScalarSample Scalar(const RobotModel& model, const RigidTransform& X_WB, const std::vector<double>& q,
+                    const Eigen::Vector3d w_WB[2], const std::vector<double> rates[2], const std::vector<int>& massive) {
+  ScalarSample sample{MakeKinematicsData(model), {}};
+  CalcForwardKinematics(model, X_WB, q, sample.data);
+  for (int set = 0; set < 2; ++set) {
+    CalcLinkVelocities(model, {Eigen::Vector3d::Zero(), w_WB[set], rates[set]}, sample.data);
+    sample.spin[set].setZero();
+    for (int link : massive) {
+      const auto i = static_cast<std::size_t>(link);
+      const Eigen::Matrix3d& R = sample.data.X_WL[i].R;
+      sample.spin[set] += R * model.links[i].I_Lcom_L * R.transpose() * sample.data.w_WL_W[i];
+    }
+  }
+  return sample;
+}
+
+// `links` random links, some massless, a sensor and a sole on each of two links.
+RobotModel RandomModel(std::mt19937& rng, int links, bool free_root, std::vector<int>& massive) {
+  RobotModel model = testing::RandomTree(rng, links);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  if (!free_root) {
+    model.links[0].joint.type = JointType::kFixed;
+    model.links[0].joint.X_PJ = {RpyToRotation(u(rng), u(rng), u(rng)), {u(rng), u(rng), u(rng)}};
+  }
+  massive.clear();
+  for (std::size_t i = 0; i < model.links.size(); ++i) {
+    if (i % 4 == 3) model.links[i].mass = 0.0;
+    if (model.links[i].mass > 0.0) massive.push_back(static_cast<int>(i));
+  }
+  for (int f = 0; f < 2; ++f) {
+    const int link = static_cast<int>(model.links.size()) - 1 - f;
+    model.sensors.push_back({"s" + std::to_string(f), Sensor::Type::kForceTorque, -1, link,
+                             {RpyToRotation(u(rng), u(rng), u(rng)), {u(rng), u(rng), u(rng)}}});
+    model.soles.push_back({"sole" + std::to_string(f), link, {RpyToRotation(u(rng), u(rng), u(rng)), {u(rng), u(rng), u(rng)}},
+                           {}, "test"});
+  }
+  return model;
+}
+
+void ExpectLanes(const double* lanes, std::size_t lane, const double* expected, int rows, const std::string& what) {
+  for (int r = 0; r < rows; ++r) {
+    EXPECT_NEAR(lanes[static_cast<std::size_t>(r) * kLanes + lane], expected[r], kTol) << what << " row " << r << " lane " << lane;
+  }
+}
+
+void ExpectMatrix(const double* lanes, std::size_t lane, const Eigen::Matrix3d& R, const std::string& what) {
+  double rows[9];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) rows[3 * r + c] = R(r, c);
+  ExpectLanes(lanes, lane, rows, 9, what);
+}
+
+void CheckRandomTrees(bool free_root) {
+  std::mt19937 rng(free_root ? 7 : 8);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<int> massive;
+    const RobotModel model = RandomModel(rng, 14, free_root, massive);
+    const auto nq = static_cast<std::size_t>(model.nq());
+    KinematicsLanes lanes(model, massive, {{0, 0}, {1, -1}});  // the second foot without its sole
+    LaneInputs in(nq);
+    std::vector<ScalarSample> expected;
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      std::vector<double> q(nq), rates[2] = {std::vector<double>(nq), std::vector<double>(nq)};
+      for (std::size_t i = 0; i < nq; ++i) {
+        q[i] = u(rng);
+        in.q[i * kLanes + l] = q[i];
+        in.cos_q[i * kLanes + l] = std::cos(q[i]);
+        in.sin_q[i * kLanes + l] = std::sin(q[i]);
+        for (int set = 0; set < 2; ++set) {
+          rates[set][i] = u(rng);
+          in.rates[(set * nq + i) * kLanes + l] = rates[set][i];
+        }
+      }
+      const RigidTransform X_WB{RpyToRotation(u(rng), u(rng) / 2, u(rng)), {u(rng), u(rng), u(rng)}};
+      const Eigen::Vector3d w_WB[2] = {free_root ? Eigen::Vector3d(u(rng), u(rng), u(rng)) : Eigen::Vector3d::Zero(),
+                                       free_root ? Eigen::Vector3d(u(rng), u(rng), u(rng)) : Eigen::Vector3d::Zero()};
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) in.base[static_cast<std::size_t>(3 * r + c) * kLanes + l] = X_WB.R(r, c);
+        in.base[static_cast<std::size_t>(9 + r) * kLanes + l] = X_WB.p(r);
+        in.base[static_cast<std::size_t>(12 + r) * kLanes + l] = w_WB[0](r);
+        in.base[static_cast<std::size_t>(15 + r) * kLanes + l] = w_WB[1](r);
+      }
+      expected.push_back(Scalar(model, X_WB, q, w_WB, rates, massive));
+    }
+    std::vector<double> out(lanes.output_rows() * kLanes);
+    lanes.Compute(in.Rows(in.q), in.Rows(in.cos_q), in.Rows(in.sin_q), in.Rows(in.rates), in.Rows(in.base), out.data());
+    SCOPED_TRACE(::testing::Message() << "trial " << trial << (free_root ? " (free root)" : " (fixed root)"));
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const KinematicsData& data = expected[l].data;
+      for (std::size_t b = 0; b < massive.size(); ++b) {
+        const Eigen::Vector3d& p = data.p_WLcom[static_cast<std::size_t>(massive[b])];
+        ExpectLanes(out.data() + lanes.link_com_row(b) * kLanes, l, p.data(), 3, "CoM of link " + std::to_string(massive[b]));
+      }
+      ExpectLanes(out.data() + lanes.com_row() * kLanes, l, data.p_WCom.data(), 3, "whole-body CoM");
+      for (int set = 0; set < 2; ++set) {
+        ExpectLanes(out.data() + lanes.spin_row(set) * kLanes, l, expected[l].spin[set].data(), 3, "spin " + std::to_string(set));
+      }
+      for (std::size_t f = 0; f < 2; ++f) {
+        const double* foot = out.data() + lanes.foot_row(f) * kLanes;
+        const RigidTransform X_WS = CalcSensorPose(model, data, model.sensors[f]);
+        ExpectLanes(foot, l, X_WS.p.data(), 3, "sensor position");
+        ExpectMatrix(foot + 3 * kLanes, l, X_WS.R, "sensor rotation");
+      }
+      const double* sole = out.data() + (lanes.foot_row(0) + 12) * kLanes;
+      const RigidTransform X_WF = CalcSolePose(model, data, model.soles[0]);
+      ExpectLanes(sole, l, X_WF.p.data(), 3, "sole position");
+      ExpectMatrix(sole + 3 * kLanes, l, X_WF.R, "sole rotation");
+      for (std::size_t r = 12; r < 24; ++r) {
+        EXPECT_TRUE(std::isnan(out[(lanes.foot_row(1) + r) * kLanes + l])) << "the foot without a sole, row " << r;
+      }
+    }
+  }
+}
+
+TEST(KinematicsLanes, FreeRootMatchesTheScalarKinematicsSampleBySample) { CheckRandomTrees(true); }
+
+TEST(KinematicsLanes, FixedRootMatchesTheScalarKinematicsSampleBySample) { CheckRandomTrees(false); }
+
+// A NaN joint angle in one sample reaches that sample's poses below the joint and nothing of the
+// other lanes.
+TEST(KinematicsLanes, AnUnknownAngleStaysInItsLane) {
+  std::mt19937 rng(3);
+  std::vector<int> massive;
+  const RobotModel model = RandomModel(rng, 8, true, massive);
+  const auto nq = static_cast<std::size_t>(model.nq());
+  ASSERT_GT(nq, 0u);
+  KinematicsLanes lanes(model, massive, {{0, 0}});
+  LaneInputs in(nq);
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    for (int r = 0; r < 3; ++r) in.base[static_cast<std::size_t>(4 * r) * kLanes + l] = 1.0;  // R_WB = I
+  }
+  for (std::size_t i = 0; i < nq * kLanes; ++i) in.cos_q[i] = 1.0;  // q = 0
+  const double nan = std::nan("");
+  for (std::size_t i = 0; i < nq; ++i) in.q[i * kLanes + 2] = in.cos_q[i * kLanes + 2] = in.sin_q[i * kLanes + 2] = nan;
+  std::vector<double> out(lanes.output_rows() * kLanes);
+  lanes.Compute(in.Rows(in.q), in.Rows(in.cos_q), in.Rows(in.sin_q), in.Rows(in.rates), in.Rows(in.base), out.data());
+  const double* com = out.data() + lanes.com_row() * kLanes;
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    EXPECT_EQ(std::isnan(com[l]), l == 2) << "lane " << l;
+  }
+}
+
+}  // namespace
+}  // namespace zmpkit
