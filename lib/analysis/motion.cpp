@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -35,22 +36,35 @@ void UnwrapAngles(std::span<double> angle) {
   }
 }
 
-// Angular velocity in world of R = Rz(yaw) Ry(pitch) Rx(roll) from the angles' rates, for the
-// angles of one sample (their sines and cosines made once for the smoothed and the raw rates).
-class RpyRateToAngularVelocity {
- public:
-  explicit RpyRateToAngularVelocity(const Eigen::Vector3d& rpy)
-      : cy_(std::cos(rpy.z())), sy_(std::sin(rpy.z())), cp_(std::cos(rpy.y())), sp_(std::sin(rpy.y())) {}
-
-  // ω = ẏaw e_z + Rz ṗitch e_y + Rz Ry ṙoll e_x
-  Eigen::Vector3d operator()(const Eigen::Vector3d& rpy_dot) const {
-    return Eigen::Vector3d(-sy_ * rpy_dot.y() + cy_ * cp_ * rpy_dot.x(), cy_ * rpy_dot.y() + sy_ * cp_ * rpy_dot.x(),
-                           rpy_dot.z() - sp_ * rpy_dot.x());
+// The base's pose and angular velocities for `count` samples, into KinematicsLanes' base rows
+// (kBaseRows, a column per sample): R = Rz(yaw) Ry(pitch) Rx(roll) from the angles' sines and
+// cosines (rows roll, pitch, yaw), p, and ω = ẏaw e_z + Rz ṗitch e_y + Rz Ry ṙoll e_x for the
+// smoothed and the raw rates. Straight-line arithmetic per sample on rows: the loop vectorises.
+template <typename Rows>
+void BaseRows(const Rows& sin_rpy, const Rows& cos_rpy, const Rows& p, const Rows& rpy_dot, const Rows& rpy_dot_raw,
+              Eigen::Index count, Rows& base) {
+  for (Eigen::Index j = 0; j < count; ++j) {
+    const double sr = sin_rpy(0, j), cr = cos_rpy(0, j), sp = sin_rpy(1, j), cp = cos_rpy(1, j);
+    const double sy = sin_rpy(2, j), cy = cos_rpy(2, j);
+    base(0, j) = cy * cp;
+    base(1, j) = cy * sp * sr - sy * cr;
+    base(2, j) = cy * sp * cr + sy * sr;
+    base(3, j) = sy * cp;
+    base(4, j) = sy * sp * sr + cy * cr;
+    base(5, j) = sy * sp * cr - cy * sr;
+    base(6, j) = -sp;
+    base(7, j) = cp * sr;
+    base(8, j) = cp * cr;
+    for (int r = 0; r < 3; ++r) base(9 + r, j) = p(r, j);
+    const Rows* rates[2] = {&rpy_dot, &rpy_dot_raw};
+    for (int set = 0; set < 2; ++set) {
+      const double roll_dot = (*rates[set])(0, j), pitch_dot = (*rates[set])(1, j), yaw_dot = (*rates[set])(2, j);
+      base(12 + 3 * set, j) = -sy * pitch_dot + cy * cp * roll_dot;
+      base(13 + 3 * set, j) = cy * pitch_dot + sy * cp * roll_dot;
+      base(14 + 3 * set, j) = yaw_dot - sp * roll_dot;
+    }
   }
-
- private:
-  double cy_, sy_, cp_, sp_;
-};
+}
 
 struct BaseSeries {
   bool fixed{false};
@@ -104,65 +118,49 @@ void CopyTransposed(const Eigen::MatrixXd& columns, std::span<const int> compone
   }
 }
 
-// How many samples the kinematics loop gathers before writing them out (see ColumnBlock).
+// How many samples the kinematics loop prepares at once (their angles' sines and cosines in one
+// vectorised pass, their rates and base poses), a multiple of KinematicsLanes::kLanes.
 constexpr Eigen::Index kBlockSamples = 64;
 
-// The kinematics loop makes one column of each output per sample, but the outputs are row-major
-// (each row one series, contiguous for the filters), so a column written in place touches one
-// cache line and one page per row. The columns gather here, in a block as wide as a stretch of
-// samples and small enough to stay in cache, and each row's stretch goes out as one copy.
-class ColumnBlock {
+// Where each of KinematicsLanes' output rows goes: a row of the motion's row-major outputs (each row
+// one series over the trial), so four samples' lanes are four neighbouring values of it and go out
+// as one 32-byte copy. Rows in KinematicsLanes' order.
+class MotionRows {
  public:
-  explicit ColumnBlock(SeriesRows& out)
-      : out_(&out), block_(SeriesRows::Constant(out.rows(), kBlockSamples, kNaN)) {}
-
-  SeriesRows::ColXpr col(Eigen::Index j) { return block_.col(j); }
-  // The sample's values are unknown: NaN.
-  void SetUnknown(Eigen::Index j) { block_.col(j).setConstant(kNaN); }
-  // Rows first_row .. first_row + rows() - 1 of four-lane output (KinematicsLanes), the first
-  // `count` lanes of each as samples j .. j + count - 1.
-  void SetLanes(Eigen::Index j, Eigen::Index count, const double* lanes) {
-    for (Eigen::Index r = 0; r < block_.rows(); ++r) {
-      std::copy_n(lanes + r * KinematicsLanes::kLanes, count, &block_(r, j));
+  MotionRows(TrialMotion& motion, const KinematicsLanes& lanes) : row_(lanes.output_rows()) {
+    const auto place = [this](std::size_t first, SeriesRows& rows) {
+      for (Eigen::Index r = 0; r < rows.rows(); ++r) row_[first + static_cast<std::size_t>(r)] = rows.row(r).data();
+    };
+    place(lanes.link_com_row(0), motion.p_WLcom);
+    place(lanes.com_row(), motion.p_WCom);
+    place(lanes.spin_row(0), motion.spin_W);
+    place(lanes.spin_row(1), motion.spin_raw_W);
+    for (std::size_t f = 0; f < motion.foot_motion.size(); ++f) {
+      FootMotion& fm = motion.foot_motion[f];
+      const std::size_t first = lanes.foot_row(f);
+      place(first, fm.p_WS);
+      place(first + 3, fm.R_WS);
+      place(first + 12, fm.p_WF);
+      place(first + 15, fm.R_WF);
     }
   }
-  // Writes the block's first `count` columns as samples first .. first + count - 1.
-  void Flush(Eigen::Index first, Eigen::Index count) { out_->middleCols(first, count) = block_.leftCols(count); }
+
+  // Samples K .. K + count - 1 from the first `count` lanes of each output row.
+  void Store(Eigen::Index K, Eigen::Index count, const double* lanes) {
+    constexpr std::size_t kLanes = KinematicsLanes::kLanes;
+    if (count == static_cast<Eigen::Index>(kLanes)) {
+      for (std::size_t r = 0; r < row_.size(); ++r) std::memcpy(row_[r] + K, lanes + r * kLanes, sizeof(double) * kLanes);
+    } else {
+      for (std::size_t r = 0; r < row_.size(); ++r) std::copy_n(lanes + r * kLanes, count, row_[r] + K);
+    }
+  }
+  // Sample K is unknown: NaN in every output.
+  void SetUnknown(Eigen::Index K) {
+    for (double* row : row_) row[K] = kNaN;
+  }
 
  private:
-  SeriesRows* out_;
-  SeriesRows block_;
-};
-
-// The kinematics loop's outputs, a block of samples at a time (see ColumnBlock).
-struct MotionBlocks {
-  struct Foot {
-    explicit Foot(FootMotion& fm) : p_WS(fm.p_WS), R_WS(fm.R_WS), p_WF(fm.p_WF), R_WF(fm.R_WF) {}
-    ColumnBlock p_WS, R_WS, p_WF, R_WF;  // p_WF and R_WF stay NaN for a foot without a sole
-  };
-
-  explicit MotionBlocks(TrialMotion& motion)
-      : link_coms(motion.p_WLcom), com(motion.p_WCom), spin(motion.spin_W), spin_raw(motion.spin_raw_W) {
-    feet.reserve(motion.foot_motion.size());
-    for (FootMotion& fm : motion.foot_motion) feet.emplace_back(fm);
-  }
-
-  template <typename Action>
-  void ForEach(Action action) {
-    for (ColumnBlock* block : {&link_coms, &com, &spin, &spin_raw}) action(*block);
-    for (Foot& foot : feet) {
-      for (ColumnBlock* block : {&foot.p_WS, &foot.R_WS, &foot.p_WF, &foot.R_WF}) action(*block);
-    }
-  }
-  void SetUnknown(Eigen::Index j) {
-    ForEach([j](ColumnBlock& block) { block.SetUnknown(j); });
-  }
-  void Flush(Eigen::Index first, Eigen::Index count) {
-    ForEach([first, count](ColumnBlock& block) { block.Flush(first, count); });
-  }
-
-  ColumnBlock link_coms, com, spin, spin_raw;
-  std::vector<Foot> feet;
+  std::vector<double*> row_;
 };
 
 }  // namespace
@@ -357,8 +355,6 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
     }
   }
 
-  MotionBlocks blocks(motion);
-
   // One sample per column (no channel when the model has no joints).
   const Eigen::MatrixXd* const q_logged = nq > 0 ? &q_channel->series.values() : nullptr;
   // A block of samples, one per column, one coordinate per row (each row's four neighbouring samples
@@ -369,6 +365,8 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   BlockRows q_block = BlockRows::Zero(nq, kBlockSamples), cos_block = q_block, sin_block = q_block;
   BlockRows rates_block = BlockRows::Zero(2 * nq, kBlockSamples);
   BlockRows base_block = BlockRows::Zero(KinematicsLanes::kBaseRows, kBlockSamples);
+  BlockRows rpy_block = BlockRows::Zero(3, kBlockSamples), sin_rpy = rpy_block, cos_rpy = rpy_block;
+  BlockRows p_block = rpy_block, rpy_dot_block = rpy_block, rpy_dot_raw_block = rpy_block;
   if (base->fixed) {
     // The root's own pose (its joint's X_PJ, which KinematicsLanes takes for a root that is not
     // free) and no turning: the rows stay as set here.
@@ -381,6 +379,7 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   std::vector<LaneFoot> lane_feet;
   for (const FootGeometry& foot : motion.feet) lane_feet.push_back({foot.sensor_index, foot.sole_index});
   KinematicsLanes lanes(model, motion.links, lane_feet);
+  MotionRows outputs(motion, lanes);
   std::vector<double> lane_out(lanes.output_rows() * KinematicsLanes::kLanes);
   std::vector<unsigned char> known(kBlockSamples);
   const auto rows_at = [](const BlockRows& m, Eigen::Index j) {
@@ -396,40 +395,26 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
     }
     const auto values = static_cast<std::size_t>(q_block.size());
     SinCos({q_block.data(), values}, {sin_block.data(), values}, {cos_block.data(), values});
+    if (!base->fixed) {
+      // An unknown base angle gives NaN through every pose of its sample, which is then unknown anyway.
+      rpy_block.leftCols(count) = base->rpy.middleCols(first, count);
+      const auto angles = static_cast<std::size_t>(rpy_block.size());
+      SinCos({rpy_block.data(), angles}, {sin_rpy.data(), angles}, {cos_rpy.data(), angles});
+      p_block.leftCols(count) = base->p.middleCols(first, count);
+      rpy_dot_block.leftCols(count) = rpy_dot.middleCols(first, count);
+      rpy_dot_raw_block.leftCols(count) = rpy_dot_raw.middleCols(first, count);
+      BaseRows(sin_rpy, cos_rpy, p_block, rpy_dot_block, rpy_dot_raw_block, count, base_block);
+    }
     for (Eigen::Index j = 0; j < count; ++j) {
       const Eigen::Index K = first + j;
       bool sample_known = q_block.col(j).allFinite();
-      if (!base->fixed) {
-        sample_known = sample_known && base->p.col(K).allFinite() && base->rpy.col(K).allFinite();
-        // An unknown base gives NaN through every pose of the sample, which is then unknown anyway.
-        const Eigen::Matrix3d R_WB = RpyToRotation(base->rpy.col(K));
-        const RpyRateToAngularVelocity angular_velocity(base->rpy.col(K));
-        const Eigen::Vector3d w_WB = angular_velocity(rpy_dot.col(K)), w_WB_raw = angular_velocity(rpy_dot_raw.col(K));
-        for (int r = 0; r < 3; ++r) {
-          for (int c = 0; c < 3; ++c) base_block(3 * r + c, j) = R_WB(r, c);
-          base_block(9 + r, j) = base->p(r, K);
-          base_block(12 + r, j) = w_WB(r);
-          base_block(15 + r, j) = w_WB_raw(r);
-        }
-      }
+      if (!base->fixed) sample_known = sample_known && base->p.col(K).allFinite() && base->rpy.col(K).allFinite();
       known[static_cast<std::size_t>(j)] = sample_known;
     }
     for (Eigen::Index j = 0; j < count; j += KinematicsLanes::kLanes) {
       lanes.Compute(rows_at(q_block, j), rows_at(cos_block, j), rows_at(sin_block, j), rows_at(rates_block, j),
                     rows_at(base_block, j), lane_out.data());
-      const Eigen::Index in_block = std::min<Eigen::Index>(KinematicsLanes::kLanes, count - j);
-      const auto lanes_from = [&](std::size_t row) { return lane_out.data() + row * KinematicsLanes::kLanes; };
-      blocks.link_coms.SetLanes(j, in_block, lanes_from(lanes.link_com_row(0)));
-      blocks.com.SetLanes(j, in_block, lanes_from(lanes.com_row()));
-      blocks.spin.SetLanes(j, in_block, lanes_from(lanes.spin_row(0)));
-      blocks.spin_raw.SetLanes(j, in_block, lanes_from(lanes.spin_row(1)));
-      for (std::size_t f = 0; f < blocks.feet.size(); ++f) {
-        const std::size_t row = lanes.foot_row(f);
-        blocks.feet[f].p_WS.SetLanes(j, in_block, lanes_from(row));
-        blocks.feet[f].R_WS.SetLanes(j, in_block, lanes_from(row + 3));
-        blocks.feet[f].p_WF.SetLanes(j, in_block, lanes_from(row + 12));
-        blocks.feet[f].R_WF.SetLanes(j, in_block, lanes_from(row + 15));
-      }
+      outputs.Store(first + j, std::min<Eigen::Index>(KinematicsLanes::kLanes, count - j), lane_out.data());
     }
     for (Eigen::Index j = 0; j < count; ++j) {
       if (known[static_cast<std::size_t>(j)]) {
@@ -437,9 +422,8 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
         continue;
       }
       ++motion.invalid_samples;
-      blocks.SetUnknown(j);
+      outputs.SetUnknown(first + j);
     }
-    blocks.Flush(first, count);
   }
   return motion;
 }
