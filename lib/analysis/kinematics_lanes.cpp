@@ -184,14 +184,16 @@ ZMPKIT_VECTOR_CLONES void Pass(const Model& model, double* work, LaneRows q, Lan
     for (int k = 0; k < 3; ++k) Store(link + (9 + k) * kL, p[k]);
     for (int k = 0; k < 3; ++k) Store(link + (12 + k) * kL, w[k]);
     for (int k = 0; k < 3; ++k) Store(link + (15 + k) * kL, w_raw[k]);
-    if (step.massive_slot < 0) continue;
+    // The whole-body CoM counts every link with mass, listed or not; the listed links give their
+    // CoM and spin.
+    const bool listed = step.massive_slot >= 0;
+    if (!listed && step.mass == 0.0) continue;
     Double4 p_com[3];
     PlusTimesConstant(p, R, step.p_LLcom, p_com);
+    for (int k = 0; k < 3; ++k) mass_moment[k] += step.mass * p_com[k];
+    if (!listed) continue;
     double* com_out = out + 3 * static_cast<std::size_t>(step.massive_slot) * kL;
-    for (int k = 0; k < 3; ++k) {
-      Store(com_out + k * kL, p_com[k]);
-      mass_moment[k] += step.mass * p_com[k];
-    }
+    for (int k = 0; k < 3; ++k) Store(com_out + k * kL, p_com[k]);
     AddSpin(step, R, w, spin);
     AddSpin(step, R, w_raw, spin_raw);
   }

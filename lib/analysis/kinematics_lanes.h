@@ -77,12 +77,13 @@ class KinematicsLanes {
  public:
   static constexpr std::size_t kLanes = 4;
 
-  /// For `model`, the CoMs of `massive_links` (in that order) and the poses of `feet`.
+  /// For `model`, the CoMs and spin of `massive_links` (in that order; the whole-body CoM counts every
+  /// link with mass) and the poses of `feet`.
   KinematicsLanes(const RobotModel& model, std::vector<int> massive_links, std::vector<LaneFoot> feet);
 
   /// Row layout of Compute's output, four doubles per row.
   std::size_t link_com_row(std::size_t b) const { return 3 * b; }  ///< x, y, z of massive link b
-  std::size_t com_row() const { return 3 * model_.massive_links; }      ///< x, y, z of the whole body
+  std::size_t com_row() const { return 3 * model_.massive_links; }  ///< x, y, z of the whole body
   std::size_t spin_row(int set) const { return com_row() + 3 + 3 * static_cast<std::size_t>(set); }
   /// Foot f's sensor position (3 rows), sensor rotation (9, row-major R00 R01 .. R22), sole position
   /// (3) and sole rotation (9): NaN rows for a foot without a sole.

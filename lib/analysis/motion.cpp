@@ -39,7 +39,7 @@ void UnwrapAngles(std::span<double> angle) {
 // The base's pose and angular velocities for `count` samples, into KinematicsLanes' base rows
 // (kBaseRows, a column per sample): R = Rz(yaw) Ry(pitch) Rx(roll) from the angles' sines and
 // cosines (rows roll, pitch, yaw), p, and ω = ẏaw e_z + Rz ṗitch e_y + Rz Ry ṙoll e_x for the
-// smoothed and the raw rates. Straight-line arithmetic per sample on rows: the loop vectorises.
+// smoothed and the raw rates. Straight-line arithmetic per sample, on rows a sample per column.
 template <typename Rows>
 void BaseRows(const Rows& sin_rpy, const Rows& cos_rpy, const Rows& p, const Rows& rpy_dot, const Rows& rpy_dot_raw,
               Eigen::Index count, Rows& base) {

@@ -95,6 +95,12 @@ void CheckRandomTrees(bool free_root) {
   for (int trial = 0; trial < 30; ++trial) {
     std::vector<int> massive;
     const RobotModel model = RandomModel(rng, 14, free_root, massive);
+    // Every other trial lists only every other massive link: the whole-body CoM must still count all.
+    if (trial % 2 == 1) {
+      std::vector<int> listed;
+      for (std::size_t b = 0; b < massive.size(); b += 2) listed.push_back(massive[b]);
+      massive = listed;
+    }
     const auto nq = static_cast<std::size_t>(model.nq());
     KinematicsLanes lanes(model, massive, {{0, 0}, {1, -1}});  // the second foot without its sole
     LaneInputs in(nq);
