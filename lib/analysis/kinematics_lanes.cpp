@@ -1,5 +1,6 @@
 #include "analysis/kinematics_lanes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -16,8 +17,9 @@ using lanes_detail::Step;
 
 constexpr std::size_t kL = KinematicsLanes::kLanes;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// A link's rows in the work area: R (0-8), p (9-11), ω smoothed (12-14), ω raw (15-17).
-constexpr std::size_t kLinkRows = 18;
+// A link's rows in the work area (LinkRow, below).
+using Long4 = long long __attribute__((vector_size(32)));
+constexpr std::size_t kLinkRows = 33;
 
 #define ZMPKIT_LANES_INLINE inline __attribute__((always_inline))
 
@@ -38,8 +40,11 @@ lanes_detail::Attached Attach(int link, const RigidTransform& X_LA) {
 
 // Helpers on Double4 lanes take and give them through references (vector_clones.h: a vector's ABI
 // differs between the clones) and are always inlined into the clone that calls them.
-ZMPKIT_LANES_INLINE void Load(Double4& v, const double* p) { std::memcpy(&v, p, sizeof v); }
-ZMPKIT_LANES_INLINE void Store(double* p, const Double4& v) { std::memcpy(p, &v, sizeof v); }
+// Through a vector type of the doubles' alignment rather than std::memcpy: GCC merges a run of
+// memcpys into one block copy to an array on the stack, and the vectors then live there.
+using UnalignedDouble4 = double __attribute__((vector_size(32), aligned(8)));
+ZMPKIT_LANES_INLINE void Load(Double4& v, const double* p) { v = *reinterpret_cast<const UnalignedDouble4*>(p); }
+ZMPKIT_LANES_INLINE void Store(double* p, const Double4& v) { *reinterpret_cast<UnalignedDouble4*>(p) = v; }
 ZMPKIT_LANES_INLINE void Broadcast(Double4& v, double x) { v = Double4{x, x, x, x}; }
 
 // out = A B, A lanes, B constant (3x3 row-major each).
@@ -114,39 +119,84 @@ ZMPKIT_LANES_INLINE void StoreAttached(const lanes_detail::Attached& a, const do
   for (int i = 0; i < 9; ++i) Store(out + (3 + i) * kL, R_WA[i]);
 }
 
+// The link's frame from its joint's: X_WL = X_WJ X_JL.
+ZMPKIT_LANES_INLINE void ApplyJointToLink(const Step& step, Double4* R, Double4* p) {
+  Double4 p_next[3], R_next[9];
+  PlusTimesConstant(p, R, step.p_JL, p_next);
+  TimesConstant(R, step.R_JL, R_next);
+  for (int k = 0; k < 3; ++k) p[k] = p_next[k];
+  for (int k = 0; k < 9; ++k) R[k] = R_next[k];
+}
+
+// out += a × b.
+ZMPKIT_LANES_INLINE void AddCross(const Double4* a, const Double4* b, Double4* out) {
+  out[0] += a[1] * b[2] - a[2] * b[1];
+  out[1] += a[2] * b[0] - a[0] * b[2];
+  out[2] += a[0] * b[1] - a[1] * b[0];
+}
+
+// The link rows of the work area (kLinkRows of them, four lanes each) that the passes of Pass
+// share; the poses' rows come first (StoreAttached reads them).
+enum LinkRow : std::size_t {
+  kR = 0,          // R_WL, 9 rows row-major
+  kP = 9,          // p_WL
+  kCom = 12,       // the link's CoM in world (links with mass)
+  kAxis = 15,      // the joint's axis in world (joints that move)
+  kJoint = 18,     // the joint frame's origin in world (revolute joints)
+  kW = 21,         // ω_WL from the smoothed rates
+  kV = 24,         // v_WL from the smoothed rates
+  kWRaw = 27,      // ω_WL from the raw rates
+  kFromCom = 30,   // the link's CoM from the whole body's, of the last four samples Compute was given
+};
+static_assert(kLinkRows == kFromCom + 3, "the work area holds every row of a link");
+
+ZMPKIT_LANES_INLINE void LoadRows(Double4* v, const double* link, std::size_t first, int count) {
+  for (int k = 0; k < count; ++k) Load(v[k], link + (first + static_cast<std::size_t>(k)) * kL);
+}
+ZMPKIT_LANES_INLINE void StoreRows(double* link, std::size_t first, const Double4* v, int count) {
+  for (int k = 0; k < count; ++k) Store(link + (first + static_cast<std::size_t>(k)) * kL, v[k]);
+}
+
+// Passes over the links, each with few enough values alive to stay in registers (one pass doing
+// all of it kept a third of its instructions busy moving vectors to and from the stack): the poses
+// (and the whole-body CoM), the velocities, then each of the momenta.
 ZMPKIT_VECTOR_CLONES void Pass(const Model& model, double* work, LaneRows q, LaneRows cos_q, LaneRows sin_q,
                                LaneRows rates, LaneRows base, std::size_t nq, double* out) {
-  Double4 mass_moment[3] = {}, spin[3] = {}, spin_raw[3] = {};
-  const std::size_t com_row = 3 * model.massive_links;
+  const auto row_of = [work](std::size_t link) { return work + link * kLinkRows * kL; };
+  Double4 mass_moment[3] = {};  // Σ m p_com
   for (std::size_t i = 0; i < model.steps.size(); ++i) {
     const Step& step = model.steps[i];
-    double* link = work + i * kLinkRows * kL;
-    Double4 R[9], p[3], w[3], w_raw[3];
+    double* link = row_of(i);
+    Double4 R[9], p[3];
     if (i == 0) {
       if (model.free_root) {
         for (int k = 0; k < 9; ++k) Load(R[k], base.row(static_cast<std::size_t>(k)));
         for (int k = 0; k < 3; ++k) Load(p[k], base.row(static_cast<std::size_t>(9 + k)));
-        for (int k = 0; k < 3; ++k) Load(w[k], base.row(static_cast<std::size_t>(12 + k)));
-        for (int k = 0; k < 3; ++k) Load(w_raw[k], base.row(static_cast<std::size_t>(15 + k)));
       } else {
         for (int k = 0; k < 9; ++k) Broadcast(R[k], model.root_R[k]);
         for (int k = 0; k < 3; ++k) Broadcast(p[k], model.root_p[k]);
-        for (int k = 0; k < 3; ++k) Broadcast(w[k], 0.0), Broadcast(w_raw[k], 0.0);
       }
     } else {
-      const double* parent = work + static_cast<std::size_t>(step.parent) * kLinkRows * kL;
+      const double* parent = row_of(static_cast<std::size_t>(step.parent));
       Double4 R_WP[9], p_WP[3];
-      for (int k = 0; k < 9; ++k) Load(R_WP[k], parent + k * kL);
-      for (int k = 0; k < 3; ++k) Load(p_WP[k], parent + (9 + k) * kL);
-      for (int k = 0; k < 3; ++k) Load(w[k], parent + (12 + k) * kL);
-      for (int k = 0; k < 3; ++k) Load(w_raw[k], parent + (15 + k) * kL);
+      LoadRows(R_WP, parent, kR, 9);
+      LoadRows(p_WP, parent, kP, 3);
       PlusTimesConstant(p_WP, R_WP, step.p_PJ, p);
       if (step.rotated_PJ) {
         TimesConstant(R_WP, step.R_PJ, R);
       } else {
         for (int k = 0; k < 9; ++k) R[k] = R_WP[k];
       }
+      if (step.type == JointType::kRevolute || step.type == JointType::kPrismatic) {
+        // The axis in world, R_WP axis_P: the joint's own motion leaves it in place.
+        Double4 axis_W[3];
+        for (int r = 0; r < 3; ++r) {
+          axis_W[r] = R_WP[3 * r] * step.axis_P[0] + R_WP[3 * r + 1] * step.axis_P[1] + R_WP[3 * r + 2] * step.axis_P[2];
+        }
+        StoreRows(link, kAxis, axis_W, 3);
+      }
       if (step.type == JointType::kRevolute) {
+        StoreRows(link, kJoint, p, 3);
         const auto index = static_cast<std::size_t>(step.q_index);
         Double4 c, s;
         Load(c, cos_q.row(index));
@@ -156,15 +206,6 @@ ZMPKIT_VECTOR_CLONES void Pass(const Model& model, double* work, LaneRows q, Lan
         } else {
           RotateAboutAxis(R, step.axis_J, c, s);
         }
-        // ω = ω_parent + axis_W q̇, axis_W = R_WP axis_P.
-        Double4 rate, rate_raw;
-        Load(rate, rates.row(index));
-        Load(rate_raw, rates.row(nq + index));
-        for (int r = 0; r < 3; ++r) {
-          const Double4 axis_W = R_WP[3 * r] * step.axis_P[0] + R_WP[3 * r + 1] * step.axis_P[1] + R_WP[3 * r + 2] * step.axis_P[2];
-          w[r] += rate * axis_W;
-          w_raw[r] += rate_raw * axis_W;
-        }
       } else if (step.type == JointType::kPrismatic) {
         Double4 qi;
         Load(qi, q.row(static_cast<std::size_t>(step.q_index)));
@@ -173,42 +214,147 @@ ZMPKIT_VECTOR_CLONES void Pass(const Model& model, double* work, LaneRows q, Lan
         }
       }
     }
-    if (step.has_X_JL) {
-      Double4 p_next[3], R_next[9];
-      PlusTimesConstant(p, R, step.p_JL, p_next);
-      TimesConstant(R, step.R_JL, R_next);
-      for (int k = 0; k < 3; ++k) p[k] = p_next[k];
-      for (int k = 0; k < 9; ++k) R[k] = R_next[k];
-    }
-    for (int k = 0; k < 9; ++k) Store(link + k * kL, R[k]);
-    for (int k = 0; k < 3; ++k) Store(link + (9 + k) * kL, p[k]);
-    for (int k = 0; k < 3; ++k) Store(link + (12 + k) * kL, w[k]);
-    for (int k = 0; k < 3; ++k) Store(link + (15 + k) * kL, w_raw[k]);
-    // The whole-body CoM counts every link with mass, listed or not; the listed links give their
-    // CoM and spin.
-    const bool listed = step.massive_slot >= 0;
-    if (!listed && step.mass == 0.0) continue;
+    // As CalcForwardKinematics: the offset applies to the root too.
+    if (step.has_X_JL) ApplyJointToLink(step, R, p);
+    StoreRows(link, kR, R, 9);
+    StoreRows(link, kP, p, 3);
+    if (step.mass == 0.0) continue;
     Double4 p_com[3];
     PlusTimesConstant(p, R, step.p_LLcom, p_com);
     for (int k = 0; k < 3; ++k) mass_moment[k] += step.mass * p_com[k];
-    if (!listed) continue;
-    double* com_out = out + 3 * static_cast<std::size_t>(step.massive_slot) * kL;
-    for (int k = 0; k < 3; ++k) Store(com_out + k * kL, p_com[k]);
-    AddSpin(step, R, w, spin);
-    AddSpin(step, R, w_raw, spin_raw);
+    StoreRows(link, kCom, p_com, 3);
   }
+  Double4 com[3];
   for (int k = 0; k < 3; ++k) {
-    Double4 com;
     if (model.total_mass > 0) {
-      com = mass_moment[k] / model.total_mass;
+      com[k] = mass_moment[k] / model.total_mass;
     } else {
-      Broadcast(com, kNaN);
+      Broadcast(com[k], kNaN);
     }
-    Store(out + (com_row + k) * kL, com);
-    Store(out + (com_row + 3 + k) * kL, spin[k]);
-    Store(out + (com_row + 6 + k) * kL, spin_raw[k]);
   }
-  double* foot_out = out + (com_row + 9) * kL;
+  StoreRows(out, KinematicsLanes::com_row(), com, 3);
+
+  // The velocities, as CalcLinkVelocities: v = v_P + ω_P × (p − p_P), plus the joint's own motion, a
+  // turn (ω += axis_W q̇, v += axis_W q̇ × (p − p_J)) or a slide (v += axis_W q̇). The base's velocities
+  // are its link's; a fixed root does not move. From the smoothed rates ω and v; from the raw ones
+  // ω alone (the raw orbital momentum below comes from the positions).
+  for (std::size_t i = 0; i < model.steps.size(); ++i) {
+    const Step& step = model.steps[i];
+    double* link = row_of(i);
+    Double4 w[3] = {}, v[3] = {}, w_raw[3] = {};
+    if (i == 0) {
+      if (model.free_root) {
+        for (int k = 0; k < 3; ++k) Load(w[k], base.row(static_cast<std::size_t>(12 + k)));
+        for (int k = 0; k < 3; ++k) Load(v[k], base.row(static_cast<std::size_t>(15 + k)));
+        for (int k = 0; k < 3; ++k) Load(w_raw[k], base.row(static_cast<std::size_t>(18 + k)));
+      } else {
+        for (int k = 0; k < 3; ++k) Broadcast(w[k], 0.0), Broadcast(v[k], 0.0), Broadcast(w_raw[k], 0.0);
+      }
+    } else {
+      const double* parent = row_of(static_cast<std::size_t>(step.parent));
+      Double4 p[3], lever[3];
+      LoadRows(w, parent, kW, 3);
+      LoadRows(v, parent, kV, 3);
+      LoadRows(w_raw, parent, kWRaw, 3);
+      LoadRows(p, link, kP, 3);
+      LoadRows(lever, parent, kP, 3);
+      for (int k = 0; k < 3; ++k) lever[k] = p[k] - lever[k];
+      AddCross(w, lever, v);
+      if (step.type == JointType::kRevolute || step.type == JointType::kPrismatic) {
+        Double4 axis_W[3], rate, rate_raw;
+        const auto index = static_cast<std::size_t>(step.q_index);
+        LoadRows(axis_W, link, kAxis, 3);
+        Load(rate, rates.row(index));
+        Load(rate_raw, rates.row(nq + index));
+        if (step.type == JointType::kRevolute) {
+          Double4 from_joint[3], turn[3];
+          LoadRows(from_joint, link, kJoint, 3);
+          for (int k = 0; k < 3; ++k) {
+            from_joint[k] = p[k] - from_joint[k];
+            turn[k] = axis_W[k] * rate;
+            w[k] += turn[k];
+            w_raw[k] += axis_W[k] * rate_raw;
+          }
+          AddCross(turn, from_joint, v);
+        } else {
+          for (int k = 0; k < 3; ++k) v[k] += axis_W[k] * rate;
+        }
+      }
+    }
+    StoreRows(link, kW, w, 3);
+    StoreRows(link, kV, v, 3);
+    StoreRows(link, kWRaw, w_raw, 3);
+  }
+
+  // From the smoothed rates: Σ m v_com and the orbital momentum about the base, Σ m (p_com − p_B) ×
+  // v_com, moved to the CoM below.
+  Double4 p_B[3], linear[3] = {}, orbital[3] = {};
+  LoadRows(p_B, row_of(0), kP, 3);
+  for (std::size_t i = 0; i < model.steps.size(); ++i) {
+    const Step& step = model.steps[i];
+    if (step.mass == 0.0) continue;
+    const double* link = row_of(i);
+    Double4 w[3], momentum[3], lever[3], p[3];
+    LoadRows(w, link, kW, 3);
+    LoadRows(momentum, link, kV, 3);
+    LoadRows(lever, link, kCom, 3);
+    LoadRows(p, link, kP, 3);
+    for (int k = 0; k < 3; ++k) p[k] = lever[k] - p[k];
+    AddCross(w, p, momentum);  // v_com = v + ω × (p_com − p)
+    for (int k = 0; k < 3; ++k) {
+      momentum[k] *= step.mass;
+      linear[k] += momentum[k];
+      lever[k] -= p_B[k];
+    }
+    AddCross(lever, momentum, orbital);
+  }
+  // About the CoM: Σ m (p − p_B) × v − (p_CoM − p_B) × Σ m v.
+  Double4 com_from_base[3], shift[3] = {};
+  for (int k = 0; k < 3; ++k) com_from_base[k] = com[k] - p_B[k];
+  AddCross(com_from_base, linear, shift);
+  for (int k = 0; k < 3; ++k) orbital[k] -= shift[k];
+  StoreRows(out, KinematicsLanes::orbital_row(0), orbital, 3);
+
+  // The spin, from each set of rates.
+  for (int set = 0; set < 2; ++set) {
+    Double4 spin[3] = {};
+    for (std::size_t i = 0; i < model.steps.size(); ++i) {
+      const Step& step = model.steps[i];
+      if (step.mass == 0.0) continue;
+      const double* link = row_of(i);
+      Double4 R[9], w[3];
+      LoadRows(R, link, kR, 9);
+      LoadRows(w, link, set == 0 ? kW : kWRaw, 3);
+      AddSpin(step, R, w, spin);
+    }
+    StoreRows(out, KinematicsLanes::spin_row(set), spin, 3);
+  }
+
+  // The raw orbital momentum between each sample and the one before, Σ m r(k − 1) × r(k) / dt with
+  // r = p_com − p_CoM (the one before the first lane is the last lane of the last call): its
+  // difference is Eq.4's orbital term from central differences of the links' positions, exactly
+  // (kinematics_lanes.h).
+  Double4 between[3] = {};
+  const double per_step = 1.0 / model.dt;
+  for (std::size_t i = 0; i < model.steps.size(); ++i) {
+    const Step& step = model.steps[i];
+    if (step.mass == 0.0) continue;
+    double* link = row_of(i);
+    Double4 r[3], last[3], before[3];
+    LoadRows(r, link, kCom, 3);
+    LoadRows(last, link, kFromCom, 3);
+    for (int k = 0; k < 3; ++k) {
+      r[k] -= com[k];
+      // Lanes 3 of `last` and 0-2 of r: each lane's sample before.
+      before[k] = __builtin_shuffle(last[k], r[k], Long4{3, 4, 5, 6});
+      before[k] *= step.mass * per_step;
+    }
+    AddCross(before, r, between);
+    StoreRows(link, kFromCom, r, 3);
+  }
+  StoreRows(out, KinematicsLanes::orbital_row(1), between, 3);
+
+  double* foot_out = out + KinematicsLanes::foot_row(0) * kL;
   for (const lanes_detail::Foot& foot : model.feet) {
     StoreAttached(foot.sensor, work, foot_out);
     if (foot.has_sole) {
@@ -222,12 +368,13 @@ ZMPKIT_VECTOR_CLONES void Pass(const Model& model, double* work, LaneRows q, Lan
 
 }  // namespace
 
-KinematicsLanes::KinematicsLanes(const RobotModel& model, std::vector<int> massive_links, std::vector<LaneFoot> feet) {
+KinematicsLanes::KinematicsLanes(const RobotModel& model, std::vector<LaneFoot> feet, double dt) {
+  ZMPKIT_DEMAND(std::isfinite(dt) && dt > 0.0);
+  model_.dt = dt;
   model_.free_root = !model.links.empty() && model.links[0].joint.type == JointType::kFree;
   const RigidTransform root = model.links.empty() ? RigidTransform{} : model.links[0].joint.X_PJ;
   CopyMatrix(root.R, model_.root_R);
   CopyVector(root.p, model_.root_p);
-  model_.massive_links = massive_links.size();
   // The scalar pass's classification of each joint axis (axis-aligned or general), used as it is.
   const KinematicsData scalar = MakeKinematicsData(model);
   for (std::size_t i = 0; i < model.links.size(); ++i) {
@@ -245,7 +392,6 @@ KinematicsLanes::KinematicsLanes(const RobotModel& model, std::vector<int> massi
     step.mass = link.mass;
     step.parent = link.parent;
     step.q_index = joint.q_index;
-    step.massive_slot = -1;
     step.type = joint.type;
     step.axis_kind = scalar.steps[i].axis_kind;
     step.rotated_PJ = !joint.X_PJ.R.isIdentity(0.0);
@@ -258,11 +404,6 @@ KinematicsLanes::KinematicsLanes(const RobotModel& model, std::vector<int> massi
     }
     ZMPKIT_DEMAND(i == 0 || (step.parent >= 0 && static_cast<std::size_t>(step.parent) < i));
     model_.steps.push_back(step);
-  }
-  for (std::size_t b = 0; b < massive_links.size(); ++b) {
-    const int link = massive_links[b];
-    ZMPKIT_DEMAND(link >= 0 && static_cast<std::size_t>(link) < model.links.size());
-    model_.steps[static_cast<std::size_t>(link)].massive_slot = static_cast<int>(b);
   }
   model_.total_mass = model.TotalMass();
   model_.nq = static_cast<std::size_t>(model.nq());
@@ -278,6 +419,11 @@ KinematicsLanes::KinematicsLanes(const RobotModel& model, std::vector<int> massi
     model_.feet.push_back(f);
   }
   work_.assign(model.links.size() * kLinkRows * kLanes, 0.0);
+  // No sample before the first: its raw orbital momentum is NaN.
+  for (std::size_t i = 0; i < model.links.size(); ++i) {
+    double* from_com = work_.data() + (i * kLinkRows + kFromCom) * kLanes;
+    std::fill(from_com, from_com + 3 * kLanes, kNaN);
+  }
 }
 
 void KinematicsLanes::Compute(LaneRows q, LaneRows cos_q, LaneRows sin_q, LaneRows rates, LaneRows base, double* out) {

@@ -2,9 +2,15 @@
 // lib/analysis only. The kinematics the analysis needs at every sample, for four samples at once:
 // one sample per vector lane (vector_clones.h), so that the AVX2 copy does in one instruction what
 // the scalar forward pass (zmpkit/model/kinematics.h) does in four. Per sample it gives
-//   - every massive link's CoM in world, and the whole-body CoM;
-//   - the links' spin Σ R I Rᵀ ω (each massive link's angular momentum about its own CoM, the term the
-//     full multi-body ZMP differentiates), for two sets of joint rates at once (smoothed and raw);
+//   - the whole-body CoM;
+//   - the links' angular momentum about the whole-body CoM in its two parts, which the multi-body ZMP
+//     differentiates (reference_zmp.h): the spin Σ R I Rᵀ ω (each link's angular momentum about its
+//     own CoM), for two sets of rates at once (smoothed and raw), and the orbital part (the links as
+//     point masses at their CoMs), from the smoothed rates Σ m (p − p_CoM) × (v − v_CoM) and raw,
+//     from the positions of a sample and the one before, Σ m r(k − 1) × r(k) / dt, r = p − p_CoM.
+//     The raw form's difference is exact for central differences: with the links' positions'
+//     second differences p̈ = (p(k+1) − 2 p(k) + p(k−1)) / dt², Σ m r(k) × r̈(k) = (O(k+1) − O(k)) / dt
+//     for O(k) = Σ m r(k − 1) × r(k) / dt (the r(k) × r(k) terms vanish), and r̈ is p̈ − p̈_CoM;
 //   - each foot's sensor pose and sole pose.
 // The same formulas as CalcForwardKinematics, CalcLinkVelocities and CalcMomentum, in the same order
 // up to the association of sums; tests/analysis/kinematics_lanes_test.cpp checks one against the other.
@@ -43,7 +49,6 @@ struct Step {
   double mass;
   int parent;
   int q_index;
-  int massive_slot;  // b for massive link b, -1 for a massless link
   JointType type;
   signed char axis_kind;  // ±1, ±2, ±3 for a joint along ±x, ±y, ±z; 0 for a general axis
   bool rotated_PJ;
@@ -66,9 +71,9 @@ struct Model {
   double root_R[9];  // a fixed root's pose (its joint's X_PJ)
   double root_p[3];
   double total_mass;
+  double dt;  // the sample step
   std::vector<Step> steps;
   std::vector<Foot> feet;
-  std::size_t massive_links;
   std::size_t nq;
 };
 }  // namespace lanes_detail
@@ -77,31 +82,35 @@ class KinematicsLanes {
  public:
   static constexpr std::size_t kLanes = 4;
 
-  /// For `model`, the CoMs and spin of `massive_links` (in that order; the whole-body CoM counts every
-  /// link with mass) and the poses of `feet`.
-  KinematicsLanes(const RobotModel& model, std::vector<int> massive_links, std::vector<LaneFoot> feet);
+  /// For `model` (every link with mass counts), the poses of `feet`, and samples `dt` apart.
+  KinematicsLanes(const RobotModel& model, std::vector<LaneFoot> feet, double dt);
 
-  /// Row layout of Compute's output, four doubles per row.
-  std::size_t link_com_row(std::size_t b) const { return 3 * b; }  ///< x, y, z of massive link b
-  std::size_t com_row() const { return 3 * model_.massive_links; }  ///< x, y, z of the whole body
-  std::size_t spin_row(int set) const { return com_row() + 3 + 3 * static_cast<std::size_t>(set); }
+  /// Row layout of Compute's output, four doubles per row; the momenta x, y, z [kg·m²/s], `set` 0
+  /// from the smoothed rates, 1 raw (the orbital one between the sample and the one before).
+  static constexpr std::size_t com_row() { return 0; }  ///< x, y, z of the whole-body CoM
+  static constexpr std::size_t spin_row(int set) { return 3 + 3 * static_cast<std::size_t>(set); }
+  static constexpr std::size_t orbital_row(int set) { return 9 + 3 * static_cast<std::size_t>(set); }
   /// Foot f's sensor position (3 rows), sensor rotation (9, row-major R00 R01 .. R22), sole position
   /// (3) and sole rotation (9): NaN rows for a foot without a sole.
-  std::size_t foot_row(std::size_t f) const { return spin_row(2) + 24 * f; }
+  static constexpr std::size_t foot_row(std::size_t f) { return 15 + 24 * f; }
   std::size_t output_rows() const { return foot_row(model_.feet.size()); }
 
-  /// The base pose and angular velocity of four samples, inputs to Compute: rows 0-8 R_WB row-major,
-  /// 9-11 p_WB, 12-14 ω_WB from the smoothed rates, 15-17 from the raw ones (ignored for a fixed root).
-  static constexpr std::size_t kBaseRows = 18;
+  /// The base pose and velocities of four samples, inputs to Compute: rows 0-8 R_WB row-major,
+  /// 9-11 p_WB, 12-14 ω_WB and 15-17 v_WB from the smoothed rates, 18-20 ω_WB from the raw ones
+  /// (the velocities are ignored for a fixed root).
+  static constexpr std::size_t kBaseRows = 21;
 
   /// Four samples: q, cos q and sin q one coordinate per row; rates 2 nq rows (the smoothed rates of
   /// coordinate i in row i, the raw ones in row nq + i); base kBaseRows rows. Writes output_rows()
-  /// rows of four lanes to `out`. A lane with a NaN input gives NaN where that input reaches.
+  /// rows of four lanes to `out`. A lane with a NaN input gives NaN where that input reaches (and
+  /// in the next sample's raw orbital momentum). Successive calls are successive samples: the raw
+  /// orbital momentum of the first lane pairs it with the last lane of the call before (NaN for
+  /// the first call).
   void Compute(LaneRows q, LaneRows cos_q, LaneRows sin_q, LaneRows rates, LaneRows base, double* out);
 
  private:
   lanes_detail::Model model_;
-  // Per link, four lanes each: R (9 rows), p (3), spin ω (3 from the smoothed rates, 3 from the raw).
+  // Per link, four lanes each: its pose, velocities and the CoM of the last call (kinematics_lanes.cpp).
   std::vector<double> work_;
 };
 

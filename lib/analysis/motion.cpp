@@ -36,13 +36,13 @@ void UnwrapAngles(std::span<double> angle) {
   }
 }
 
-// The base's pose and angular velocities for `count` samples, into KinematicsLanes' base rows
-// (kBaseRows, a column per sample): R = Rz(yaw) Ry(pitch) Rx(roll) from the angles' sines and
-// cosines (rows roll, pitch, yaw), p, and ω = ẏaw e_z + Rz ṗitch e_y + Rz Ry ṙoll e_x for the
-// smoothed and the raw rates. Straight-line arithmetic per sample, on rows a sample per column.
+// The base's pose and velocities for `count` samples, into KinematicsLanes' base rows (kBaseRows,
+// a column per sample): R = Rz(yaw) Ry(pitch) Rx(roll) from the angles' sines and cosines (rows
+// roll, pitch, yaw), p, ω = ẏaw e_z + Rz ṗitch e_y + Rz Ry ṙoll e_x and v = ṗ from the smoothed
+// rates, and ω from the raw ones. Straight-line arithmetic per sample, on rows a sample per column.
 template <typename Rows>
 void BaseRows(const Rows& sin_rpy, const Rows& cos_rpy, const Rows& p, const Rows& rpy_dot, const Rows& rpy_dot_raw,
-              Eigen::Index count, Rows& base) {
+              const Rows& p_dot, Eigen::Index count, Rows& base) {
   for (Eigen::Index j = 0; j < count; ++j) {
     const double sr = sin_rpy(0, j), cr = cos_rpy(0, j), sp = sin_rpy(1, j), cp = cos_rpy(1, j);
     const double sy = sin_rpy(2, j), cy = cos_rpy(2, j);
@@ -57,12 +57,14 @@ void BaseRows(const Rows& sin_rpy, const Rows& cos_rpy, const Rows& p, const Row
     base(8, j) = cp * cr;
     for (int r = 0; r < 3; ++r) base(9 + r, j) = p(r, j);
     const Rows* rates[2] = {&rpy_dot, &rpy_dot_raw};
+    const Eigen::Index omega_row[2] = {12, 18};
     for (int set = 0; set < 2; ++set) {
       const double roll_dot = (*rates[set])(0, j), pitch_dot = (*rates[set])(1, j), yaw_dot = (*rates[set])(2, j);
-      base(12 + 3 * set, j) = -sy * pitch_dot + cy * cp * roll_dot;
-      base(13 + 3 * set, j) = cy * pitch_dot + sy * cp * roll_dot;
-      base(14 + 3 * set, j) = yaw_dot - sp * roll_dot;
+      base(omega_row[set], j) = -sy * pitch_dot + cy * cp * roll_dot;
+      base(omega_row[set] + 1, j) = cy * pitch_dot + sy * cp * roll_dot;
+      base(omega_row[set] + 2, j) = yaw_dot - sp * roll_dot;
     }
+    for (int r = 0; r < 3; ++r) base(15 + r, j) = p_dot(r, j);
   }
 }
 
@@ -131,10 +133,11 @@ class MotionRows {
     const auto place = [this](std::size_t first, SeriesRows& rows) {
       for (Eigen::Index r = 0; r < rows.rows(); ++r) row_[first + static_cast<std::size_t>(r)] = rows.row(r).data();
     };
-    place(lanes.link_com_row(0), motion.p_WLcom);
     place(lanes.com_row(), motion.p_WCom);
     place(lanes.spin_row(0), motion.spin_W);
     place(lanes.spin_row(1), motion.spin_raw_W);
+    place(lanes.orbital_row(0), motion.orbital_W);
+    place(lanes.orbital_row(1), motion.orbital_raw_W);
     for (std::size_t f = 0; f < motion.foot_motion.size(); ++f) {
       FootMotion& fm = motion.foot_motion[f];
       const std::size_t first = lanes.foot_row(f);
@@ -310,22 +313,14 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   motion.base_source = base->source;
   motion.feet = FindFeet(trial, model);
 
-  for (std::size_t i = 0; i < model.links.size(); ++i) {
-    if (model.links[i].mass > 0.0) {
-      motion.links.push_back(static_cast<int>(i));
-      motion.link_mass.push_back(model.links[i].mass);
-    }
-  }
   motion.total_mass = model.TotalMass();
-  const auto nb = static_cast<Eigen::Index>(motion.links.size());
-  // The outputs first, the largest of them before any temporary: a process analysing trial after
-  // trial then finds room for them in the heap the last analysis freed rather than in fresh pages,
-  // which cost a page fault each on first touch. Every column is written below, unknown samples
-  // as NaN.
-  motion.p_WLcom.resize(3 * nb, N);
+  // The outputs first, before any temporary: a process analysing trial after trial then finds room
+  // for them in the heap the last analysis freed rather than in fresh pages, which cost a page
+  // fault each on first touch. Every column is written below, unknown samples as NaN.
   motion.p_WCom.resize(3, N);
-  motion.spin_W.resize(3, N);
-  motion.spin_raw_W.resize(3, N);
+  for (SeriesRows* momentum : {&motion.spin_W, &motion.spin_raw_W, &motion.orbital_W, &motion.orbital_raw_W}) {
+    momentum->resize(3, N);
+  }
   motion.valid.assign(n, 0);
   motion.foot_motion.resize(motion.feet.size());
   for (FootMotion& fm : motion.foot_motion) {
@@ -344,12 +339,13 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
     differentiator.RawDerivative({qdot.row(j).data(), n}, 1, {qdot_raw.row(j).data(), n});
   }
   differentiator.DerivativeRows(RowsToRead(qdot), 1, RowsToWrite(qdot));
-  // The base's angular velocity from its angles' rates (the spin needs no linear velocity).
-  SeriesRows rpy_dot, rpy_dot_raw;
+  // The base's angular velocity from its angles' rates, and its velocity (smoothed: the raw orbital
+  // momentum comes from positions).
+  SeriesRows rpy_dot, rpy_dot_raw, p_dot;
   if (!base->fixed) {
-    rpy_dot.resize(3, N);
-    rpy_dot_raw.resize(3, N);
+    for (SeriesRows* rows : {&rpy_dot, &rpy_dot_raw, &p_dot}) rows->resize(3, N);
     differentiator.DerivativeRows(RowsToRead(base->rpy), 1, RowsToWrite(rpy_dot));
+    differentiator.DerivativeRows(RowsToRead(base->p), 1, RowsToWrite(p_dot));
     for (int i = 0; i < 3; ++i) {
       differentiator.RawDerivative({base->rpy.row(i).data(), n}, 1, {rpy_dot_raw.row(i).data(), n});
     }
@@ -367,6 +363,7 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   BlockRows base_block = BlockRows::Zero(KinematicsLanes::kBaseRows, kBlockSamples);
   BlockRows rpy_block = BlockRows::Zero(3, kBlockSamples), sin_rpy = rpy_block, cos_rpy = rpy_block;
   BlockRows p_block = rpy_block, rpy_dot_block = rpy_block, rpy_dot_raw_block = rpy_block;
+  BlockRows p_dot_block = rpy_block;
   if (base->fixed) {
     // The root's own pose (its joint's X_PJ, which KinematicsLanes takes for a root that is not
     // free) and no turning: the rows stay as set here.
@@ -378,7 +375,7 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   }
   std::vector<LaneFoot> lane_feet;
   for (const FootGeometry& foot : motion.feet) lane_feet.push_back({foot.sensor_index, foot.sole_index});
-  KinematicsLanes lanes(model, motion.links, lane_feet);
+  KinematicsLanes lanes(model, lane_feet, motion.dt);
   MotionRows outputs(motion, lanes);
   std::vector<double> lane_out(lanes.output_rows() * KinematicsLanes::kLanes);
   std::vector<unsigned char> known(kBlockSamples);
@@ -403,7 +400,8 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
       p_block.leftCols(count) = base->p.middleCols(first, count);
       rpy_dot_block.leftCols(count) = rpy_dot.middleCols(first, count);
       rpy_dot_raw_block.leftCols(count) = rpy_dot_raw.middleCols(first, count);
-      BaseRows(sin_rpy, cos_rpy, p_block, rpy_dot_block, rpy_dot_raw_block, count, base_block);
+      p_dot_block.leftCols(count) = p_dot.middleCols(first, count);
+      BaseRows(sin_rpy, cos_rpy, p_block, rpy_dot_block, rpy_dot_raw_block, p_dot_block, count, base_block);
     }
     for (Eigen::Index j = 0; j < count; ++j) {
       const Eigen::Index K = first + j;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "analysis/vector_clones.h"
+#include "zmpkit/analysis/filters.h"
 #include "zmpkit/core/assert.h"
 
 namespace zmpkit {
@@ -29,7 +30,7 @@ ZMPKIT_VECTOR_CLONES void AddPointMassTo(std::size_t n, double* __restrict verti
   }
 }
 
-// Σ m(z̈ + g) and the two numerators of Eq.4, summed link by link over whole series.
+// Σ m(z̈ + g) and the two numerators of Eq.4, over whole series.
 struct ZmpSums {
   std::vector<double> vertical, x, y;
   explicit ZmpSums(std::size_t n) : vertical(n, 0.0), x(n, 0.0), y(n, 0.0) {}
@@ -38,7 +39,8 @@ struct ZmpSums {
                     const double* ay, const double* az, double z_plane, double g) {
     AddPointMassTo(vertical.size(), vertical.data(), x.data(), y.data(), m, px, py, pz, ax, ay, az, z_plane, g);
   }
-  void AddSpinRate(const double* rate_x, const double* rate_y) {
+  // An angular momentum's rate about the CoM, [kg·m²/s²].
+  void AddMomentumRate(const double* rate_x, const double* rate_y) {
     for (std::size_t k = 0; k < vertical.size(); ++k) {
       x[k] -= rate_y[k];
       y[k] += rate_x[k];
@@ -62,29 +64,68 @@ struct ZmpSums {
   }
 };
 
-// Bodies' coordinates (three rows each), smoothed, with their accelerations (smoothed) and raw
-// accelerations. Several bodies at once: their rows go through the batched smoothing together,
-// four lanes at a time (one body alone would leave a lane of four empty).
-struct PointTracks {
-  std::vector<std::vector<double>> p, a, a_raw;  // row 3 b + i: coordinate i of body b
-  PointTracks(std::size_t bodies, std::size_t n)
-      : p(3 * bodies, std::vector<double>(n)), a(p), a_raw(p) {}
+// A body's coordinates (three rows), smoothed, with their accelerations (smoothed) and raw
+// accelerations.
+struct PointTrack {
+  std::vector<std::vector<double>> p, a, a_raw;  // row i: coordinate i
+  explicit PointTrack(std::size_t n) : p(3, std::vector<double>(n)), a(p), a_raw(p) {}
 
-  // Rows [first_row, first_row + 3 bodies) of `rows`; `bodies` at most the count made for.
-  void Fill(const SeriesRows& rows, Eigen::Index first_row, std::size_t bodies, const Differentiator& d) {
-    const std::size_t count = 3 * bodies;
-    const std::vector<std::span<const double>> raw = RowsToRead(rows, first_row, static_cast<Eigen::Index>(count));
-    const std::vector<std::span<double>> smoothed(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(count));
+  void Fill(const SeriesRows& rows, const Differentiator& d) {
+    const std::vector<std::span<const double>> raw = RowsToRead(rows, 0, 3);
+    const std::vector<std::span<double>> smoothed(p.begin(), p.end());
     d.SmoothRows(raw, smoothed);
-    for (std::size_t r = 0; r < count; ++r) {
+    for (std::size_t r = 0; r < 3; ++r) {
       d.DifferentiateSmoothed(p[r], 2, a[r]);
       d.RawDerivative(raw[r], 2, a_raw[r]);
     }
   }
 };
 
-// How many links ComputeReferenceZmps smooths together: 12 rows, three full batches of four.
-constexpr std::size_t kBodiesAtOnce = 4;
+// The x and y rates of an angular momentum given at the samples, differentiated as a smoothed
+// series (it came from smoothed rates).
+struct MomentumRate {
+  std::vector<double> x, y;
+  MomentumRate(const SeriesRows& momentum, const Differentiator& d) {
+    const auto n = static_cast<std::size_t>(momentum.cols());
+    x.resize(n);
+    y.resize(n);
+    d.DifferentiateSmoothed({momentum.row(0).data(), n}, 1, x);
+    d.DifferentiateSmoothed({momentum.row(1).data(), n}, 1, y);
+  }
+};
+
+// The rate at each sample k of a momentum given between samples (entry k: between k − 1 and k),
+// (between[k + 1] − between[k]) / dt. At the ends of each run of known values, which have one
+// side only, the rate is extrapolated from the next two inside, as SecondDerivative's end stencil
+// does (one inside: copied; none: NaN).
+void RateOfMomentumBetweenSamples(std::span<const double> between, double dt, std::span<double> rate) {
+  std::fill(rate.begin(), rate.end(), std::numeric_limits<double>::quiet_NaN());
+  for (const SampleInterval& run : FiniteRuns(between)) {
+    // Samples begin - 1 .. run.end - 1 are known; rates inside at begin .. run.end - 2. Entry 0 has
+    // no sample before it to be between (TrialMotion makes it NaN).
+    const std::size_t begin = std::max<std::size_t>(run.begin, 1);
+    if (run.end < begin + 2) continue;
+    const std::size_t first = begin - 1, last = run.end - 1;
+    for (std::size_t k = begin; k < last; ++k) rate[k] = (between[k + 1] - between[k]) / dt;
+    if (run.end == begin + 2) {
+      rate[first] = rate[last] = rate[begin];
+    } else {
+      rate[first] = 2.0 * rate[first + 1] - rate[first + 2];
+      rate[last] = 2.0 * rate[last - 1] - rate[last - 2];
+    }
+  }
+}
+
+struct MomentumRateBetweenSamples {
+  std::vector<double> x, y;
+  MomentumRateBetweenSamples(const SeriesRows& between, double dt) {
+    const auto n = static_cast<std::size_t>(between.cols());
+    x.resize(n);
+    y.resize(n);
+    RateOfMomentumBetweenSamples({between.row(0).data(), n}, dt, x);
+    RateOfMomentumBetweenSamples({between.row(1).data(), n}, dt, y);
+  }
+};
 
 }  // namespace
 
@@ -117,50 +158,37 @@ ReferenceZmps ComputeReferenceZmps(const TrialMotion& motion, const Differentiat
   const double min_vertical = options.min_vertical_force_ratio * motion.total_mass * g;
   ReferenceZmps out;
 
-  // Eq.4 and the full form, link by link (in the links' order, whatever the grouping).
+  // Eq.5, the whole body as one mass at its CoM; then Eq.4, which adds the rate of the links'
+  // orbital angular momentum about the CoM, and the full form, which adds their spin as well.
+  // Eq.4's sum over the links is Eq.5's terms plus that rate, exactly: with L the orbital momentum,
+  //   Σ m_i ((z̈_i + g) x_i − ẍ_i (z_i − z_p)) = M ((z̈_c + g) x_c − ẍ_c (z_c − z_p)) − L̇_y,
+  // and with +L̇_x for y (docs/analysis.md). So no link's acceleration is needed, only the CoM's
+  // and the momenta's rates.
+  PointTrack com(n);
+  com.Fill(motion.p_WCom, differentiator);
   ZmpSums sums(n), sums_raw(n);
-  PointTracks track(std::min(kBodiesAtOnce, motion.links.size()), n);
-  for (std::size_t first = 0; first < motion.links.size(); first += kBodiesAtOnce) {
-    const std::size_t bodies = std::min(kBodiesAtOnce, motion.links.size() - first);
-    track.Fill(motion.p_WLcom, static_cast<Eigen::Index>(3 * first), bodies, differentiator);
-    for (std::size_t j = 0; j < bodies; ++j) {
-      const std::size_t b = first + j;
-      const auto row = static_cast<Eigen::Index>(3 * b);
-      const double m = motion.link_mass[b];
-      sums.AddPointMass(m, track.p[3 * j].data(), track.p[3 * j + 1].data(), track.p[3 * j + 2].data(),
-                        track.a[3 * j].data(), track.a[3 * j + 1].data(), track.a[3 * j + 2].data(), zp, g);
-      sums_raw.AddPointMass(m, motion.p_WLcom.row(row).data(), motion.p_WLcom.row(row + 1).data(),
-                            motion.p_WLcom.row(row + 2).data(), track.a_raw[3 * j].data(),
-                            track.a_raw[3 * j + 1].data(), track.a_raw[3 * j + 2].data(), zp, g);
-    }
-  }
+  const double M = motion.total_mass;
+  sums.AddPointMass(M, com.p[0].data(), com.p[1].data(), com.p[2].data(), com.a[0].data(), com.a[1].data(),
+                    com.a[2].data(), zp, g);
+  sums_raw.AddPointMass(M, motion.p_WCom.row(0).data(), motion.p_WCom.row(1).data(), motion.p_WCom.row(2).data(),
+                        com.a_raw[0].data(), com.a_raw[1].data(), com.a_raw[2].data(), zp, g);
+  out.eq5 = sums.Divide(min_vertical);
+  out.eq5_raw = sums_raw.Divide(min_vertical);
+
+  const MomentumRate orbital(motion.orbital_W, differentiator);
+  const MomentumRateBetweenSamples orbital_raw(motion.orbital_raw_W, motion.dt);
+  sums.AddMomentumRate(orbital.x.data(), orbital.y.data());
+  sums_raw.AddMomentumRate(orbital_raw.x.data(), orbital_raw.y.data());
   out.eq4 = sums.Divide(min_vertical);
   out.eq4_raw = sums_raw.Divide(min_vertical);
 
-  // The spin rate: the links' angular momentum about their CoMs, differentiated once more.
-  std::vector<double> rate[2], rate_raw[2];
-  for (int i = 0; i < 2; ++i) {
-    rate[i].resize(n);
-    rate_raw[i].resize(n);
-    differentiator.DifferentiateSmoothed({motion.spin_W.row(i).data(), n}, 1, rate[i]);
-    differentiator.RawDerivative({motion.spin_raw_W.row(i).data(), n}, 1, rate_raw[i]);
-  }
-  sums.AddSpinRate(rate[0].data(), rate[1].data());
-  sums_raw.AddSpinRate(rate_raw[0].data(), rate_raw[1].data());
+  const MomentumRate spin(motion.spin_W, differentiator);
+  std::vector<double> spin_raw[2] = {std::vector<double>(n), std::vector<double>(n)};
+  for (int i = 0; i < 2; ++i) differentiator.RawDerivative({motion.spin_raw_W.row(i).data(), n}, 1, spin_raw[i]);
+  sums.AddMomentumRate(spin.x.data(), spin.y.data());
+  sums_raw.AddMomentumRate(spin_raw[0].data(), spin_raw[1].data());
   out.full = sums.Divide(min_vertical);
   out.full_raw = sums_raw.Divide(min_vertical);
-
-  // The whole-body CoM: Eq.5 with the total mass, and Eq.6 with a constant height.
-  PointTracks com(1, n);
-  com.Fill(motion.p_WCom, 0, 1, differentiator);
-  ZmpSums com_sums(n), com_sums_raw(n);
-  const double M = motion.total_mass;
-  com_sums.AddPointMass(M, com.p[0].data(), com.p[1].data(), com.p[2].data(), com.a[0].data(), com.a[1].data(),
-                        com.a[2].data(), zp, g);
-  com_sums_raw.AddPointMass(M, motion.p_WCom.row(0).data(), motion.p_WCom.row(1).data(), motion.p_WCom.row(2).data(),
-                            com.a_raw[0].data(), com.a_raw[1].data(), com.a_raw[2].data(), zp, g);
-  out.eq5 = com_sums.Divide(min_vertical);
-  out.eq5_raw = com_sums_raw.Divide(min_vertical);
 
   out.com.resize(3, static_cast<Eigen::Index>(n));
   out.com_acc.resize(3, static_cast<Eigen::Index>(n));

@@ -1,5 +1,6 @@
 // The reference ZMP's formulas against closed forms: static masses, a single mass (Eq.3), the
-// cart-table model driven by a known trajectory, and a spinning body.
+// cart-table model driven by a known trajectory, a spinning body, and two masses moving apart whose
+// Eq.4 (summed over their accelerations) the momentum form must reproduce.
 #include <cmath>
 #include <numbers>
 
@@ -53,19 +54,18 @@ TEST(ReferenceZmpTest, SpinRateShiftsTheFullZmp) {
 TrialMotion CartTableMotion(double dt, std::size_t n, double amplitude, double omega, double height) {
   TrialMotion motion;
   motion.dt = dt;
-  motion.links = {0};
-  motion.link_mass = {25.0};
   motion.total_mass = 25.0;
   motion.valid.assign(n, 1);
-  motion.p_WLcom.resize(3, static_cast<Eigen::Index>(n));
+  motion.p_WCom.resize(3, static_cast<Eigen::Index>(n));
   for (std::size_t k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * dt;
-    motion.p_WLcom.col(static_cast<Eigen::Index>(k)) =
+    motion.p_WCom.col(static_cast<Eigen::Index>(k)) =
         Eigen::Vector3d(amplitude * std::sin(omega * t), 0.5 * amplitude * std::cos(omega * t), height);
   }
-  motion.p_WCom = motion.p_WLcom;
-  motion.spin_W.setZero(3, static_cast<Eigen::Index>(n));
-  motion.spin_raw_W.setZero(3, static_cast<Eigen::Index>(n));
+  // One mass: no momentum about its own position.
+  for (SeriesRows* momentum : {&motion.spin_W, &motion.spin_raw_W, &motion.orbital_W, &motion.orbital_raw_W}) {
+    momentum->setZero(3, static_cast<Eigen::Index>(n));
+  }
   return motion;
 }
 
@@ -112,10 +112,9 @@ TEST(ReferenceZmpTest, ConstantAccelerationIsExactWithSavitzkyGolay) {
   TrialMotion motion = CartTableMotion(dt, n, 0.0, 0.0, h);
   for (std::size_t k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * dt;
-    motion.p_WLcom.col(static_cast<Eigen::Index>(k)) = Eigen::Vector3d(0.1 + 0.2 * t + 0.5 * accel_x * t * t,
-                                                                        -0.05 + 0.5 * accel_y * t * t, h);
+    motion.p_WCom.col(static_cast<Eigen::Index>(k)) = Eigen::Vector3d(0.1 + 0.2 * t + 0.5 * accel_x * t * t,
+                                                                       -0.05 + 0.5 * accel_y * t * t, h);
   }
-  motion.p_WCom = motion.p_WLcom;
   DerivativeOptions derivatives;
   derivatives.lowpass.enabled = false;
   const ReferenceZmps zmps = ComputeReferenceZmps(motion, Differentiator(derivatives, dt), ReferenceZmpOptions{});
@@ -141,8 +140,10 @@ TEST(ReferenceZmpTest, HRefDefaultsToTheMeanCoMHeightAboveThePlane) {
 TEST(ReferenceZmpTest, UnknownMotionIsNaNAndCounted) {
   TrialMotion motion = CartTableMotion(0.01, 100, 0.02, 3.0, 0.7);
   for (Eigen::Index k = 40; k < 45; ++k) {
-    motion.p_WLcom.col(k).setConstant(std::nan(""));
-    motion.p_WCom.col(k).setConstant(std::nan(""));
+    for (SeriesRows* rows : {&motion.p_WCom, &motion.spin_W, &motion.spin_raw_W, &motion.orbital_W,
+                             &motion.orbital_raw_W}) {
+      rows->col(k).setConstant(std::nan(""));
+    }
   }
   DerivativeOptions raw_only;
   raw_only.lowpass.enabled = false;
@@ -153,6 +154,100 @@ TEST(ReferenceZmpTest, UnknownMotionIsNaNAndCounted) {
   EXPECT_GE(zmps.eq4.undefined, 5u);
   EXPECT_LE(zmps.eq4.undefined, 7u);  // the finite differences lose at most a neighbour on each side
   EXPECT_TRUE(std::isfinite(zmps.eq4.p(0, 30)));
+}
+
+// Two point masses on known trajectories, each coordinate A sin(ω t + φ) about a centre. Eq.4 is
+// MultiBodyZmp of their exact positions and accelerations; the analysis gets only what TrialMotion
+// holds (their CoM and their orbital angular momentum about it, from the exact velocities) and
+// must arrive at the same point through the momentum form.
+struct TwoMasses {
+  double m[2] = {20.0, 6.0};
+  Eigen::Vector3d centre[2] = {{0.02, -0.01, 0.80}, {0.10, 0.08, 0.35}};
+  Eigen::Vector3d amplitude[2] = {{0.05, 0.02, 0.03}, {0.30, 0.12, 0.10}};
+  Eigen::Vector3d phase[2] = {{0.0, 1.0, 0.5}, {1.2, -0.4, 2.0}};
+  Eigen::Vector3d frequency[2] = {{1.0, 1.0, 2.0}, {1.0, 1.5, 1.0}};  // multiples of ω
+  double omega = 2 * std::numbers::pi * 0.7;
+
+  // Derivative d (0, 1, 2) of mass i's position at t.
+  Eigen::Vector3d At(int i, int d, double t) const {
+    Eigen::Vector3d out = d == 0 ? centre[i] : Eigen::Vector3d::Zero();
+    for (int c = 0; c < 3; ++c) {
+      const double w = frequency[i](c) * omega, angle = w * t + phase[i](c);
+      const double value = d == 0 ? std::sin(angle) : d == 1 ? w * std::cos(angle) : -w * w * std::sin(angle);
+      out(c) += amplitude[i](c) * value;
+    }
+    return out;
+  }
+};
+
+TEST(ReferenceZmpTest, MomentumFormOfEq4MatchesTheSumOverTheMassesAccelerations) {
+  const TwoMasses masses;
+  const double dt = 0.001, M = masses.m[0] + masses.m[1], z_plane = 0.02;
+  const std::size_t n = 4000;
+  TrialMotion motion;
+  motion.dt = dt;
+  motion.total_mass = M;
+  motion.valid.assign(n, 1);
+  const auto N = static_cast<Eigen::Index>(n);
+  motion.p_WCom.resize(3, N);
+  motion.orbital_W.resize(3, N);
+  motion.orbital_raw_W.resize(3, N);
+  motion.spin_W.setZero(3, N);
+  motion.spin_raw_W.setZero(3, N);
+  std::vector<std::vector<Eigen::Vector3d>> p(n);
+  std::vector<Eigen::Vector2d> expected(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    p[k] = {masses.At(0, 0, t), masses.At(1, 0, t)};
+    const Eigen::Vector3d v[2] = {masses.At(0, 1, t), masses.At(1, 1, t)};
+    const std::vector<Eigen::Vector3d> accelerations{masses.At(0, 2, t), masses.At(1, 2, t)};
+    const Eigen::Vector3d p_c = (masses.m[0] * p[k][0] + masses.m[1] * p[k][1]) / M;
+    const Eigen::Vector3d v_c = (masses.m[0] * v[0] + masses.m[1] * v[1]) / M;
+    const auto K = static_cast<Eigen::Index>(k);
+    motion.p_WCom.col(K) = p_c;
+    motion.orbital_W.col(K) =
+        masses.m[0] * (p[k][0] - p_c).cross(v[0] - v_c) + masses.m[1] * (p[k][1] - p_c).cross(v[1] - v_c);
+    // Raw: between this sample and the one before, from the positions (TrialMotion::orbital_raw_W).
+    motion.orbital_raw_W.col(K).setConstant(std::nan(""));
+    if (k > 0) {
+      const Eigen::Vector3d p_c_before = motion.p_WCom.col(K - 1);
+      motion.orbital_raw_W.col(K).setZero();
+      for (int i = 0; i < 2; ++i) {
+        motion.orbital_raw_W.col(K) += masses.m[i] * (p[k - 1][i] - p_c_before).cross(p[k][i] - p_c) / dt;
+      }
+    }
+    expected[k] = MultiBodyZmp(masses.m, p[k], accelerations, Eigen::Vector3d::Zero(), z_plane, kG);
+  }
+  ReferenceZmpOptions options;
+  options.plane_z = z_plane;
+  const ReferenceZmps zmps = ComputeReferenceZmps(motion, Differentiator(DerivativeOptions{}, dt), options);
+  double worst = 0.0, worst_raw = 0.0, largest_orbital_shift = 0.0;
+  for (std::size_t k = 300; k + 300 < n; ++k) {
+    const auto K = static_cast<Eigen::Index>(k);
+    for (int c = 0; c < 2; ++c) {
+      worst = std::max(worst, std::abs(zmps.eq4.p(c, K) - expected[k](c)));
+      largest_orbital_shift = std::max(largest_orbital_shift, std::abs(zmps.eq4.p(c, K) - zmps.eq5.p(c, K)));
+      EXPECT_EQ(zmps.full.p(c, K), zmps.eq4.p(c, K));  // no spin
+    }
+  }
+  // Raw: Eq.4 summed over each mass's central second differences, which the momentum form
+  // reproduces exactly (to rounding) at every sample with both neighbours.
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    std::vector<Eigen::Vector3d> second_differences(2);
+    for (int i = 0; i < 2; ++i) second_differences[i] = (p[k + 1][i] - 2.0 * p[k][i] + p[k - 1][i]) / (dt * dt);
+    const Eigen::Vector2d raw = MultiBodyZmp(masses.m, p[k], second_differences, Eigen::Vector3d::Zero(), z_plane, kG);
+    for (int c = 0; c < 2; ++c) worst_raw = std::max(worst_raw, std::abs(zmps.eq4_raw.p(c, static_cast<Eigen::Index>(k)) - raw(c)));
+  }
+  EXPECT_EQ(zmps.eq4_raw.undefined, 0u);  // the ends extrapolated
+  // The masses' relative motion moves Eq.4 by centimetres from Eq.5. Smoothing errs by about a
+  // tenth of a millimetre (0.097 mm measured): Savitzky-Golay's cubic over 31 samples takes about
+  // (ω T)²/14 ≈ 0.5 % off a 2.8 Hz acceleration (T = 15 ms), the fastest of these motions.
+  EXPECT_GT(largest_orbital_shift, 0.01);
+  EXPECT_LT(worst, 2e-4);
+  EXPECT_LT(worst_raw, 1e-10);
+  RecordProperty("orbital_shift_mm", std::to_string(largest_orbital_shift * 1e3));
+  RecordProperty("worst_smoothed_mm", std::to_string(worst * 1e3));
+  RecordProperty("worst_raw_mm", std::to_string(worst_raw * 1e3));
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 #pragma once
 /// @file
-/// The robot's motion over a trial, sample by sample: every massive link's CoM, the whole-body
-/// CoM, the foot sensors' and soles' poses, and the links' spin (angular momentum about their own
-/// CoMs), from the model and the logged base pose and joint positions. This is the one place the
-/// analysis runs kinematics; everything after it works on series.
+/// The robot's motion over a trial, sample by sample: the whole-body CoM, the links' angular
+/// momentum about it (as point masses, and their spin about their own CoMs), and the foot sensors'
+/// and soles' poses, from the model and the logged base pose and joint positions. This is the one
+/// place the analysis runs kinematics; everything after it works on series.
 
 #include <cstdint>
 #include <optional>
@@ -56,14 +56,21 @@ struct TrialMotion {
   double dt{0.0};                    ///< the trial's sample step [s]
   std::vector<std::uint8_t> valid;   ///< 1 where base pose and every joint position were known
   std::size_t invalid_samples{0};
-  std::vector<int> links;            ///< the massive links, in model order
-  std::vector<double> link_mass;     ///< [kg], per entry of `links`
-  SeriesRows p_WLcom;                ///< (3 · links) x n: link k's CoM is rows 3k..3k+2
   SeriesRows p_WCom;                 ///< 3 x n whole-body CoM
   double total_mass{0.0};
-  /// Σ_i R_i I_i R_iᵀ ω_i [kg·m²/s], 3 x n: the links' spin, from smoothed and from raw velocities.
+  /// The links' angular momentum about the whole-body CoM [kg·m²/s], 3 x n each, in its two parts:
+  /// the spin Σ_i R_i I_i R_iᵀ ω_i (each link about its own CoM) and the orbital part, the links as
+  /// point masses at their CoMs. From the smoothed rates (the differentiator's first derivative of
+  /// the joint angles and the base pose: low-pass, then Savitzky-Golay): `spin_W` and
+  /// `orbital_W` = Σ_i m_i (p_i − p_CoM) × (v_i − v_CoM). From the raw ones (central differences):
+  /// `spin_raw_W`; and `orbital_raw_W`, column k, is the orbital momentum between samples k − 1 and
+  /// k from their positions, Σ_i m_i r_i(k − 1) × r_i(k) / dt with r = p − p_CoM (NaN at k = 0), whose
+  /// difference is Eq.4's orbital term for central second differences of the links' positions,
+  /// exactly (kinematics_lanes.h). The positions are the logged ones throughout.
   SeriesRows spin_W;
   SeriesRows spin_raw_W;
+  SeriesRows orbital_W;
+  SeriesRows orbital_raw_W;
   std::vector<FootGeometry> feet;    ///< left foot first
   std::vector<FootMotion> foot_motion;
   std::string base_source;           ///< "base_position + base_rpy", "fixed", ...

@@ -3,6 +3,9 @@
 /// The reference ZMP: the ZMP the motion implies (the paper's Eq.3-6), plus the full multi-body
 /// form with the links' rate of change of angular momentum. Every series comes twice: smoothed
 /// (Butterworth, then Savitzky-Golay derivatives) and raw (finite differences of the logged motion).
+/// Eq.4 is evaluated in its momentum form, Eq.5's terms plus the rate of the links' orbital angular
+/// momentum about the CoM (TrialMotion::orbital_W), which equals its sum over the links' accelerations
+/// (MultiBodyZmp) exactly; tests/analysis/reference_zmp_test.cpp checks the two against each other.
 
 #include <limits>
 #include <span>
@@ -53,6 +56,8 @@ struct ReferenceZmps {
   std::string h_ref_source;  ///< "given" or "mean CoM height above the ZMP plane"
 };
 
+/// Every series over the trial from `motion`'s CoM (smoothed and differentiated twice by
+/// `differentiator`, raw by central differences) and its momenta (differentiated once).
 ReferenceZmps ComputeReferenceZmps(const TrialMotion& motion, const Differentiator& differentiator,
                                    const ReferenceZmpOptions& options);
 
