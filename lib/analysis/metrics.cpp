@@ -124,27 +124,8 @@ std::span<const double> Reciprocals(std::size_t count) {
   return {table.data(), count + 1};
 }
 
-/// A signal made zero-mean, with undefined samples set to 0 and flagged in `defined` (1 or 0),
-/// so the correlation sums run without branches and a missing sample contributes nothing.
-struct CenteredSignal {
-  std::vector<double> value;
-  std::vector<double> defined;
-};
-
-// Samples appended one by one: a vector made full of zeros first would write every sample twice.
-void AppendCentered(double x, double mean, std::vector<double>& value, std::vector<double>& defined) {
-  const bool known = std::isfinite(x);
-  value.push_back(known ? x - mean : 0.0);
-  defined.push_back(known ? 1.0 : 0.0);
-}
-
-CenteredSignal Center(std::span<const double> x, double mean) {
-  CenteredSignal centered;
-  centered.value.reserve(x.size());
-  centered.defined.reserve(x.size());
-  for (const double v : x) AppendCentered(v, mean, centered.value, centered.defined);
-  return centered;
-}
+// Inlined into each clone of its caller (vector_clones.h).
+#define ZMPKIT_METRICS_INLINE inline __attribute__((always_inline))
 
 /// The normalised correlation of the pairs (a[i], b[i - lag]) where both are defined.
 struct LagCorrelation {
@@ -152,65 +133,76 @@ struct LagCorrelation {
   std::size_t pairs{0};
 };
 
-/// The correlation of every lag -max_lag..max_lag (entry max_lag + lag). Eight lags per pass over
-/// a: each lag's sums are a chain of dependent adds, and side by side, in registers, they overlap
-/// (and vectorise) instead of waiting on each other; eight is the ±3 samples of the fine search
-/// in one pass. b is laid out reversed with max_lag undefined samples on either side, so that
-/// every lag runs over all of a (an undefined partner adds exact zeros) and the lags of one sample
-/// of a read consecutive entries. Each lag's sums still add their terms in the order of a's
-/// samples.
-ZMPKIT_VECTOR_CLONES std::vector<LagCorrelation> CorrelateAtLags(const CenteredSignal& a, std::span<const double> b,
-                                                                 double mean_b, std::size_t max_lag) {
-  const std::size_t n = a.value.size();
+/// Four samples of a signal from `x[first]` on, made zero-mean: `value` is x − mean where x is
+/// finite and 0 elsewhere (and outside x), `defined` 1 or 0, so the correlation sums run without
+/// branches and a missing sample contributes nothing.
+ZMPKIT_METRICS_INLINE void Centered4(std::span<const double> x, std::ptrdiff_t first, double mean, Double4& value,
+                                     Double4& defined) {
+  Double4 raw;
+  const auto n = static_cast<std::ptrdiff_t>(x.size());
+  if (first >= 0 && first + 4 <= n) {
+    Load4(raw, x.data() + first);
+  } else {
+    for (int l = 0; l < 4; ++l) raw[l] = first + l >= 0 && first + l < n ? x[static_cast<std::size_t>(first + l)] : kNaN;
+  }
+  const Double4 zero = {0.0, 0.0, 0.0, 0.0}, one = {1.0, 1.0, 1.0, 1.0};
+  const Double4 means = {mean, mean, mean, mean};
+  const Mask4 known = (raw - raw) == zero;  // false for NaN and ±∞
+  value = known ? raw - means : zero;
+  defined = known ? one : zero;
+}
+
+/// The correlation of the pairs (a[i], b[i - shift - lag]) for every lag -max_lag..max_lag (entry
+/// max_lag + lag). Eight lags per pass over a: each lag's sums are a chain of dependent adds, and
+/// side by side, in registers, they overlap (and vectorise) instead of waiting on each other;
+/// eight is the ±3 samples of the fine search in one pass. For one sample of a, the eight lags'
+/// partners are eight neighbouring samples of b, read where they lie (centred on the fly: no copy
+/// of either signal is made); each lag's sums add their terms in the order of a's samples.
+ZMPKIT_VECTOR_CLONES std::vector<LagCorrelation> CorrelateAtLags(std::span<const double> a, double mean_a,
+                                                                 std::span<const double> b, double mean_b,
+                                                                 std::ptrdiff_t shift, std::size_t max_lag) {
+  const std::size_t n = a.size();
   const std::size_t lags = 2 * max_lag + 1;
   constexpr std::size_t kGroup = 8;
-  // Sample m of b, centred, at n - 1 - m + max_lag: lag index j (lag j - max_lag) pairs a[i] with
-  // entry n - 1 - i + j. The last group may read kGroup - 1 entries past the last lag's.
-  const std::size_t padded = n + 2 * max_lag + kGroup - 1;
-  std::vector<double> b_value, b_square, b_defined;
-  for (std::vector<double>* entries : {&b_value, &b_square, &b_defined}) {
-    entries->reserve(padded);
-    entries->assign(max_lag, 0.0);
-  }
-  for (std::size_t m = n; m-- > 0;) {
-    AppendCentered(b[m], mean_b, b_value, b_defined);
-    b_square.push_back(b_value.back() * b_value.back());
-  }
-  for (std::vector<double>* entries : {&b_value, &b_square, &b_defined}) entries->resize(padded, 0.0);
   std::vector<double> sum_ab(lags, 0.0), sum_aa(lags, 0.0), sum_bb(lags, 0.0), pairs(lags, 0.0);
+  const auto top = static_cast<std::ptrdiff_t>(max_lag);
   for (std::size_t first = 0; first < lags; first += kGroup) {
-    // Lags first .. first + 3 in the *0 vectors, first + 4 .. first + 7 in the *1 vectors.
+    // Lane g of the *0 vectors holds lag `highest` − g, of the *1 vectors `highest` − 4 − g: the
+    // partners b[i − shift − lag] then run forward through b.
+    const std::ptrdiff_t highest = static_cast<std::ptrdiff_t>(first + kGroup - 1) - top;
     Double4 ab0{}, ab1{}, aa0{}, aa1{}, bb0{}, bb1{}, both0{}, both1{};
     for (std::size_t i = 0; i < n; ++i) {
-      const double value = a.value[i];
-      const double defined = a.defined[i];
+      const bool known = std::isfinite(a[i]);
+      const double value = known ? a[i] - mean_a : 0.0;
+      const double defined = known ? 1.0 : 0.0;
       const Double4 va = {value, value, value, value};
       const Double4 va_square = va * va;
       const Double4 a_defined = {defined, defined, defined, defined};
-      const std::size_t at = n - 1 - i + first;
-      Double4 vb0, vb1, b_known0, b_known1, vb_square0, vb_square1;
-      Load4(vb0, b_value.data() + at);
-      Load4(vb1, b_value.data() + at + 4);
-      Load4(b_known0, b_defined.data() + at);
-      Load4(b_known1, b_defined.data() + at + 4);
-      Load4(vb_square0, b_square.data() + at);
-      Load4(vb_square1, b_square.data() + at + 4);
+      const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(i) - shift - highest;
+      Double4 vb0, vb1, b_known0, b_known1;
+      Centered4(b, at, mean_b, vb0, b_known0);
+      Centered4(b, at + 4, mean_b, vb1, b_known1);
       ab0 += va * vb0;  // 0 unless both are defined
       ab1 += va * vb1;
       aa0 += va_square * b_known0;
       aa1 += va_square * b_known1;
-      bb0 += vb_square0 * a_defined;
-      bb1 += vb_square1 * a_defined;
+      bb0 += (vb0 * vb0) * a_defined;
+      bb1 += (vb1 * vb1) * a_defined;
       both0 += a_defined * b_known0;
       both1 += a_defined * b_known1;
     }
-    for (std::size_t g = 0; g < kGroup && first + g < lags; ++g) {
+    for (std::size_t g = 0; g < kGroup; ++g) {
+      // Lane g counted from the highest lag of the group down.
+      const std::ptrdiff_t lag = highest - static_cast<std::ptrdiff_t>(g);
+      const std::ptrdiff_t j = lag + top;
+      if (j < 0 || j >= static_cast<std::ptrdiff_t>(lags)) continue;
       const std::size_t lane = g % 4;
       const bool low = g < 4;
-      sum_ab[first + g] = low ? ab0[lane] : ab1[lane];
-      sum_aa[first + g] = low ? aa0[lane] : aa1[lane];
-      sum_bb[first + g] = low ? bb0[lane] : bb1[lane];
-      pairs[first + g] = low ? both0[lane] : both1[lane];
+      const auto J = static_cast<std::size_t>(j);
+      sum_ab[J] = low ? ab0[lane] : ab1[lane];
+      sum_aa[J] = low ? aa0[lane] : aa1[lane];
+      sum_bb[J] = low ? bb0[lane] : bb1[lane];
+      pairs[J] = low ? both0[lane] : both1[lane];
     }
   }
   std::vector<LagCorrelation> by_lag(lags);
@@ -278,6 +270,11 @@ ZMPKIT_VECTOR_CLONES std::vector<PlanarErrorStats> ComparePlanarByGroup(
 }
 
 LagEstimate EstimateLag(std::span<const double> a, std::span<const double> b, double dt, double max_lag_s) {
+  return EstimateLagAround(a, b, 0, dt, max_lag_s);
+}
+
+LagEstimate EstimateLagAround(std::span<const double> a, std::span<const double> b, std::ptrdiff_t shift, double dt,
+                              double max_lag_s) {
   ZMPKIT_DEMAND(a.size() == b.size());
   LagEstimate estimate;
   if (!(dt > 0) || !std::isfinite(dt) || !(max_lag_s > 0) || !std::isfinite(max_lag_s)) return estimate;
@@ -291,12 +288,15 @@ LagEstimate EstimateLag(std::span<const double> a, std::span<const double> b, do
   double mean_b = 0.0;
   std::size_t both = 0;
   const std::span<const double> reciprocal = Reciprocals(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (!std::isfinite(a[i]) || !std::isfinite(b[i])) continue;
+  // The pairs (a[i], b[i − shift]) with both inside.
+  const auto n = static_cast<std::ptrdiff_t>(a.size());
+  for (std::ptrdiff_t i = std::max<std::ptrdiff_t>(0, shift); i < std::min(n, n + shift); ++i) {
+    const double x = a[static_cast<std::size_t>(i)], y = b[static_cast<std::size_t>(i - shift)];
+    if (!std::isfinite(x) || !std::isfinite(y)) continue;
     ++both;
     const double weight = reciprocal[both];  // 1.0 / both, the same double
-    mean_a += (a[i] - mean_a) * weight;
-    mean_b += (b[i] - mean_b) * weight;
+    mean_a += (x - mean_a) * weight;
+    mean_b += (y - mean_b) * weight;
   }
   estimate.samples = both;
   // The small addend keeps 0.05 s / 0.001 s at 50 lags when the quotient rounds to 49.999...
@@ -306,7 +306,7 @@ LagEstimate EstimateLag(std::span<const double> a, std::span<const double> b, do
   if (both == 0 || max_lag < 1) return estimate;
 
   const std::vector<LagCorrelation> by_lag =
-      CorrelateAtLags(Center(a, mean_a), b, mean_b, static_cast<std::size_t>(max_lag));
+      CorrelateAtLags(a, mean_a, b, mean_b, shift, static_cast<std::size_t>(max_lag));
   std::size_t best = by_lag.size();
   std::size_t largest_overlap = 0;
   for (std::size_t j = 0; j < by_lag.size(); ++j) {
@@ -330,7 +330,7 @@ LagEstimate EstimateLag(std::span<const double> a, std::span<const double> b, do
   const double curvature = before - 2.0 * peak + after;
   const double offset = curvature < 0 ? 0.5 * (before - after) / curvature : 0.0;
   const double lag_samples = static_cast<double>(static_cast<std::ptrdiff_t>(best) - max_lag) + offset;
-  estimate.lag_s = lag_samples * dt;
+  estimate.lag_s = lag_samples * dt + static_cast<double>(shift) * dt;
   return estimate;
 }
 

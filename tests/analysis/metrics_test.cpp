@@ -432,5 +432,39 @@ TEST(EstimateLagTest, MeaninglessSettingsAreUndefined) {
   EXPECT_ANY_THROW(EstimateLag(shorter, b, kDt, 0.01));
 }
 
+// EstimateLagAround searches around a shift without making the shifted copy: the same estimate
+// as EstimateLag on the copy (b moved by `shift`, NaN where it has no sample), to the bit, plus
+// the shift; with gaps in both signals and shifts either way. b is undefined near its ends, so
+// that the copy loses no sample the search around the shift would pair (it pairs every sample of
+// b there is).
+TEST(EstimateLagTest, AroundAShiftIsTheSearchOnTheShiftedCopy) {
+  const std::size_t n = 1500;
+  std::vector<double> a = Burst(n, 2.3), b = Burst(n, 0.0);
+  for (std::size_t i = 300; i < 320; ++i) a[i] = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t i = 700; i < 705; ++i) b[i] = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < 100; ++i) b[i] = b[n - 1 - i] = std::numeric_limits<double>::quiet_NaN();
+  for (const std::ptrdiff_t shift : {-40, -3, 0, 2, 5, 41}) {
+    std::vector<double> shifted(n, std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto from = static_cast<std::ptrdiff_t>(k) - shift;
+      if (from >= 0 && from < static_cast<std::ptrdiff_t>(n)) shifted[k] = b[static_cast<std::size_t>(from)];
+    }
+    for (const double range : {3.5 * kDt, 0.05}) {
+      SCOPED_TRACE(::testing::Message() << "shift " << shift << ", range " << range);
+      const LagEstimate on_copy = EstimateLag(a, shifted, kDt, range);
+      const LagEstimate around = EstimateLagAround(a, b, shift, kDt, range);
+      EXPECT_EQ(around.correlation, on_copy.correlation);
+      EXPECT_EQ(around.samples, on_copy.samples);
+      if (std::isnan(on_copy.lag_s)) {
+        EXPECT_TRUE(std::isnan(around.lag_s));
+      } else {
+        EXPECT_EQ(around.lag_s, on_copy.lag_s + static_cast<double>(shift) * kDt);
+      }
+    }
+  }
+  // The shift that the burst's 2.3 samples round to leaves the remainder for the fine search.
+  EXPECT_NEAR(EstimateLagAround(a, b, 2, kDt, 3.5 * kDt).lag_s, 2.3 * kDt, 0.05 * kDt);
+}
+
 }  // namespace
 }  // namespace zmpkit

@@ -74,4 +74,11 @@ struct LagEstimate {
 /// the best lag's correlation and pairs. `a` and `b` must have the same length.
 LagEstimate EstimateLag(std::span<const double> a, std::span<const double> b, double dt, double max_lag_s);
 
+/// EstimateLag of `a` against b shifted by `shift` samples, b(t − shift dt), without making the
+/// shifted copy: the pairs (a[i], b[i − shift − k]) wherever both samples exist, their means over
+/// the pairs of k = 0, and a lag_s that includes the shift. The fine step of a coarse-to-fine
+/// search.
+LagEstimate EstimateLagAround(std::span<const double> a, std::span<const double> b, std::ptrdiff_t shift, double dt,
+                              double max_lag_s);
+
 }  // namespace zmpkit
