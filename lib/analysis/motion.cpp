@@ -107,13 +107,15 @@ std::optional<BaseSeries> ReadBase(const Trial& trial, const RobotModel& model, 
   return base;
 }
 
-// rows(j, k) = columns(component[j], k): sample-major values one series per row. A block of
-// samples at a time, so that both sides are read and written in stretches.
+// rows(j, k) = columns(component[j], k) for the components' rows and the columns' samples:
+// sample-major values one series per row. A block of samples at a time, so that both sides are
+// read and written in stretches.
 void CopyTransposed(const Eigen::MatrixXd& columns, std::span<const int> component, SeriesRows& rows) {
   constexpr Eigen::Index kBlock = 64;
-  for (Eigen::Index first = 0; first < rows.cols(); first += kBlock) {
-    const Eigen::Index end = std::min(first + kBlock, rows.cols());
-    for (Eigen::Index j = 0; j < rows.rows(); ++j) {
+  const auto count = static_cast<Eigen::Index>(component.size());
+  for (Eigen::Index first = 0; first < columns.cols(); first += kBlock) {
+    const Eigen::Index end = std::min(first + kBlock, columns.cols());
+    for (Eigen::Index j = 0; j < count; ++j) {
       const Eigen::Index c = component[static_cast<std::size_t>(j)];
       for (Eigen::Index k = first; k < end; ++k) rows(j, k) = columns(c, k);
     }
@@ -328,17 +330,24 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
     fm.p_WF.resize(3, N); fm.R_WF.resize(9, N);
   }
 
-  // Joint positions in model order, and their rates (smoothed and raw).
+  // Joint positions in model order, and their rates: the smoothed ones in rows 0 .. nq - 1, the raw
+  // ones below, each row a series of n samples and KinematicsLanes::kLanes - 1 spare columns (0), so
+  // that the lanes of the last samples read the rates in place (their spare lanes' outputs are not
+  // stored). The logged positions are one sample per column; the filters want one joint per row:
+  // the positions go into the smoothed rows, where the smoothed rates then replace them.
   const auto nq = static_cast<Eigen::Index>(model.nq());
-  // The logged positions are one sample per column; the filters want one joint per row. The
-  // positions go into qdot's rows, where the smoothed rates then replace them (one matrix the
-  // size of a trial's joints the less).
-  SeriesRows qdot(nq, N), qdot_raw(nq, N);
-  if (nq > 0) CopyTransposed(q_channel->series.values(), *q_component, qdot);
+  constexpr Eigen::Index kSpare = KinematicsLanes::kLanes - 1;
+  SeriesRows rates(2 * nq, N + kSpare);
+  rates.rightCols(kSpare).setZero();
+  if (nq > 0) CopyTransposed(q_channel->series.values(), *q_component, rates);
+  std::vector<std::span<double>> smoothed_rates, raw_rates;
   for (Eigen::Index j = 0; j < nq; ++j) {
-    differentiator.RawDerivative({qdot.row(j).data(), n}, 1, {qdot_raw.row(j).data(), n});
+    smoothed_rates.emplace_back(rates.row(j).data(), n);
+    raw_rates.emplace_back(rates.row(nq + j).data(), n);
+    differentiator.RawDerivative(smoothed_rates.back(), 1, raw_rates.back());
   }
-  differentiator.DerivativeRows(RowsToRead(qdot), 1, RowsToWrite(qdot));
+  const std::vector<std::span<const double>> positions(smoothed_rates.begin(), smoothed_rates.end());
+  differentiator.DerivativeRows(positions, 1, smoothed_rates);
   // The base's angular velocity from its angles' rates, and its velocity (smoothed: the raw orbital
   // momentum comes from positions).
   SeriesRows rpy_dot, rpy_dot_raw, p_dot;
@@ -355,11 +364,9 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   const Eigen::MatrixXd* const q_logged = nq > 0 ? &q_channel->series.values() : nullptr;
   // A block of samples, one per column, one coordinate per row (each row's four neighbouring samples
   // are one KinematicsLanes lane vector): the joint positions with their cosines and sines (computed
-  // for the whole block in one vectorised pass, sincos.h), the rates (smoothed rows, then raw), and
-  // the base's pose and angular velocities.
+  // for the whole block in one vectorised pass, sincos.h), and the base's pose and velocities.
   using BlockRows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   BlockRows q_block = BlockRows::Zero(nq, kBlockSamples), cos_block = q_block, sin_block = q_block;
-  BlockRows rates_block = BlockRows::Zero(2 * nq, kBlockSamples);
   BlockRows base_block = BlockRows::Zero(KinematicsLanes::kBaseRows, kBlockSamples);
   BlockRows rpy_block = BlockRows::Zero(3, kBlockSamples), sin_rpy = rpy_block, cos_rpy = rpy_block;
   BlockRows p_block = rpy_block, rpy_dot_block = rpy_block, rpy_dot_raw_block = rpy_block;
@@ -384,8 +391,6 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   };
   for (Eigen::Index first = 0; first < N; first += kBlockSamples) {
     const Eigen::Index count = std::min(kBlockSamples, N - first);
-    rates_block.topLeftCorner(nq, count) = qdot.middleCols(first, count);
-    rates_block.bottomLeftCorner(nq, count) = qdot_raw.middleCols(first, count);
     for (Eigen::Index i = 0; i < nq; ++i) {
       const Eigen::Index component = (*q_component)[static_cast<std::size_t>(i)];
       for (Eigen::Index j = 0; j < count; ++j) q_block(i, j) = (*q_logged)(component, first + j);
@@ -410,7 +415,8 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
       known[static_cast<std::size_t>(j)] = sample_known;
     }
     for (Eigen::Index j = 0; j < count; j += KinematicsLanes::kLanes) {
-      lanes.Compute(rows_at(q_block, j), rows_at(cos_block, j), rows_at(sin_block, j), rows_at(rates_block, j),
+      const LaneRows rates_at{rates.data() + first + j, static_cast<std::size_t>(rates.cols())};
+      lanes.Compute(rows_at(q_block, j), rows_at(cos_block, j), rows_at(sin_block, j), rates_at,
                     rows_at(base_block, j), lane_out.data());
       outputs.Store(first + j, std::min<Eigen::Index>(KinematicsLanes::kLanes, count - j), lane_out.data());
     }
