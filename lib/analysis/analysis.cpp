@@ -47,29 +47,6 @@ const Channel& WrenchChannel(const Channel& logged, const std::vector<SecondOrde
   return smoothed;
 }
 
-std::vector<Polygon2> SolePolygonsInWorld(const RobotModel& model, const FootGeometry& foot, const FootMotion& motion) {
-  const auto n = static_cast<std::size_t>(motion.p_WF.cols());
-  std::vector<Polygon2> polygons(n);
-  if (foot.sole_index < 0) return polygons;
-  const Sole& sole = model.soles[static_cast<std::size_t>(foot.sole_index)];
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto K = static_cast<Eigen::Index>(k);
-    if (!motion.p_WF.col(K).allFinite()) continue;
-    Eigen::Matrix3d R;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) R(r, c) = motion.R_WF(3 * r + c, K);
-    Polygon2& polygon = polygons[k];
-    polygon.reserve(sole.polygon_F.size());
-    for (const Eigen::Vector2d& v_F : sole.polygon_F) {
-      const Eigen::Vector3d v_W = motion.p_WF.col(K) + R * Eigen::Vector3d(v_F.x(), v_F.y(), 0.0);
-      polygon.push_back(v_W.head<2>());
-    }
-    // A sole seen from below (a foot turned over) would be clockwise; the hull restores CCW order.
-    if (Area(polygon) < 0.0) polygon = ConvexHull(polygon);
-  }
-  return polygons;
-}
-
 }  // namespace
 
 std::string CheckAnalysisOptions(const AnalysisOptions& options, double dt) {

@@ -357,18 +357,13 @@ ZMPKIT_VECTOR_CLONES void Pass(const Model& model, double* work, LaneRows q, Lan
   double* foot_out = out + KinematicsLanes::foot_row(0) * kL;
   for (const lanes_detail::Foot& foot : model.feet) {
     StoreAttached(foot.sensor, work, foot_out);
-    if (foot.has_sole) {
-      StoreAttached(foot.sole, work, foot_out + 12 * kL);
-    } else {
-      for (std::size_t k = 12 * kL; k < 24 * kL; ++k) foot_out[k] = kNaN;
-    }
-    foot_out += 24 * kL;
+    foot_out += 12 * kL;
   }
 }
 
 }  // namespace
 
-KinematicsLanes::KinematicsLanes(const RobotModel& model, std::vector<LaneFoot> feet, double dt) {
+KinematicsLanes::KinematicsLanes(const RobotModel& model, std::vector<int> foot_sensors, double dt) {
   ZMPKIT_DEMAND(std::isfinite(dt) && dt > 0.0);
   model_.dt = dt;
   model_.free_root = !model.links.empty() && model.links[0].joint.type == JointType::kFree;
@@ -407,16 +402,10 @@ KinematicsLanes::KinematicsLanes(const RobotModel& model, std::vector<LaneFoot> 
   }
   model_.total_mass = model.TotalMass();
   model_.nq = static_cast<std::size_t>(model.nq());
-  for (const LaneFoot& foot : feet) {
-    ZMPKIT_DEMAND(foot.sensor_index >= 0 && static_cast<std::size_t>(foot.sensor_index) < model.sensors.size());
-    const Sensor& sensor = model.sensors[static_cast<std::size_t>(foot.sensor_index)];
-    lanes_detail::Foot f{Attach(sensor.link, sensor.X_LS), foot.sole_index >= 0, {}};
-    if (f.has_sole) {
-      ZMPKIT_DEMAND(static_cast<std::size_t>(foot.sole_index) < model.soles.size());
-      const Sole& sole = model.soles[static_cast<std::size_t>(foot.sole_index)];
-      f.sole = Attach(sole.link, sole.X_LF);
-    }
-    model_.feet.push_back(f);
+  for (const int index : foot_sensors) {
+    ZMPKIT_DEMAND(index >= 0 && static_cast<std::size_t>(index) < model.sensors.size());
+    const Sensor& sensor = model.sensors[static_cast<std::size_t>(index)];
+    model_.feet.push_back({Attach(sensor.link, sensor.X_LS)});
   }
   work_.assign(model.links.size() * kLinkRows * kLanes, 0.0);
   // No sample before the first: its raw orbital momentum is NaN.

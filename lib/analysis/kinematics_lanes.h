@@ -11,7 +11,7 @@
 //     The raw form's difference is exact for central differences: with the links' positions'
 //     second differences p̈ = (p(k+1) − 2 p(k) + p(k−1)) / dt², Σ m r(k) × r̈(k) = (O(k+1) − O(k)) / dt
 //     for O(k) = Σ m r(k − 1) × r(k) / dt (the r(k) × r(k) terms vanish), and r̈ is p̈ − p̈_CoM;
-//   - each foot's sensor pose and sole pose.
+//   - each foot's sensor pose (its sole is fixed to the sensor's link: the sole polygon follows).
 // The same formulas as CalcForwardKinematics, CalcLinkVelocities and CalcMomentum, in the same order
 // up to the association of sums; tests/analysis/kinematics_lanes_test.cpp checks one against the other.
 
@@ -28,12 +28,6 @@ struct LaneRows {
   const double* data;
   std::size_t stride;
   const double* row(std::size_t r) const { return data + r * stride; }
-};
-
-/// What a foot's poses come from: the model's sensor and sole (-1 when the foot has none).
-struct LaneFoot {
-  int sensor_index;
-  int sole_index;
 };
 
 namespace lanes_detail {
@@ -63,8 +57,6 @@ struct Attached {  // a frame fixed on a link: X_LA
 };
 struct Foot {
   Attached sensor;
-  bool has_sole;
-  Attached sole;
 };
 struct Model {
   bool free_root;
@@ -82,17 +74,17 @@ class KinematicsLanes {
  public:
   static constexpr std::size_t kLanes = 4;
 
-  /// For `model` (every link with mass counts), the poses of `feet`, and samples `dt` apart.
-  KinematicsLanes(const RobotModel& model, std::vector<LaneFoot> feet, double dt);
+  /// For `model` (every link with mass counts), the poses of the sensors `foot_sensors` (indices into
+  /// model.sensors), and samples `dt` apart.
+  KinematicsLanes(const RobotModel& model, std::vector<int> foot_sensors, double dt);
 
   /// Row layout of Compute's output, four doubles per row; the momenta x, y, z [kg·m²/s], `set` 0
   /// from the smoothed rates, 1 raw (the orbital one between the sample and the one before).
   static constexpr std::size_t com_row() { return 0; }  ///< x, y, z of the whole-body CoM
   static constexpr std::size_t spin_row(int set) { return 3 + 3 * static_cast<std::size_t>(set); }
   static constexpr std::size_t orbital_row(int set) { return 9 + 3 * static_cast<std::size_t>(set); }
-  /// Foot f's sensor position (3 rows), sensor rotation (9, row-major R00 R01 .. R22), sole position
-  /// (3) and sole rotation (9): NaN rows for a foot without a sole.
-  static constexpr std::size_t foot_row(std::size_t f) { return 15 + 24 * f; }
+  /// Foot f's sensor position (3 rows) and rotation (9, row-major R00 R01 .. R22).
+  static constexpr std::size_t foot_row(std::size_t f) { return 15 + 12 * f; }
   std::size_t output_rows() const { return foot_row(model_.feet.size()); }
 
   /// The base pose and velocities of four samples, inputs to Compute: rows 0-8 R_WB row-major,

@@ -145,8 +145,6 @@ class MotionRows {
       const std::size_t first = lanes.foot_row(f);
       place(first, fm.p_WS);
       place(first + 3, fm.R_WS);
-      place(first + 12, fm.p_WF);
-      place(first + 15, fm.R_WF);
     }
   }
 
@@ -326,8 +324,8 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   motion.valid.assign(n, 0);
   motion.foot_motion.resize(motion.feet.size());
   for (FootMotion& fm : motion.foot_motion) {
-    fm.p_WS.resize(3, N); fm.R_WS.resize(9, N);
-    fm.p_WF.resize(3, N); fm.R_WF.resize(9, N);
+    fm.p_WS.resize(3, N);
+    fm.R_WS.resize(9, N);
   }
 
   // Joint positions in model order, and their rates: the smoothed ones in rows 0 .. nq - 1, the raw
@@ -380,9 +378,9 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
       base_block.row(9 + r).setConstant(X_WB.p(r));
     }
   }
-  std::vector<LaneFoot> lane_feet;
-  for (const FootGeometry& foot : motion.feet) lane_feet.push_back({foot.sensor_index, foot.sole_index});
-  KinematicsLanes lanes(model, lane_feet, motion.dt);
+  std::vector<int> foot_sensors;
+  for (const FootGeometry& foot : motion.feet) foot_sensors.push_back(foot.sensor_index);
+  KinematicsLanes lanes(model, foot_sensors, motion.dt);
   MotionRows outputs(motion, lanes);
   std::vector<double> lane_out(lanes.output_rows() * KinematicsLanes::kLanes);
   std::vector<unsigned char> known(kBlockSamples);

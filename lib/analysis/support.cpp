@@ -5,6 +5,8 @@
 #include <iterator>
 #include <limits>
 
+#include "zmpkit/core/assert.h"
+
 namespace zmpkit {
 namespace {
 
@@ -24,6 +26,35 @@ std::vector<double> MarginOf(const std::vector<Polygon2>& support, const SeriesR
 }
 
 }  // namespace
+
+std::vector<Polygon2> SolePolygonsInWorld(const RobotModel& model, const FootGeometry& foot, const FootMotion& motion) {
+  const auto n = static_cast<std::size_t>(motion.p_WS.cols());
+  std::vector<Polygon2> polygons(n);
+  if (foot.sole_index < 0) return polygons;
+  const Sole& sole = model.soles[static_cast<std::size_t>(foot.sole_index)];
+  const Sensor& sensor = model.sensors[static_cast<std::size_t>(foot.sensor_index)];
+  ZMPKIT_DEMAND_MSG(sole.link == sensor.link, "a foot's sole is on its sensor's link");
+  // Each vertex in the sensor frame, X_SL X_LF (v_F, 0): in world it is then p_WS + R_WS c.
+  const RigidTransform X_SF = sensor.X_LS.inverse() * sole.X_LF;
+  std::vector<Eigen::Vector3d> corners_S;
+  for (const Eigen::Vector2d& v_F : sole.polygon_F) corners_S.push_back(X_SF * Eigen::Vector3d(v_F.x(), v_F.y(), 0.0));
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto K = static_cast<Eigen::Index>(k);
+    if (!motion.p_WS.col(K).allFinite()) continue;
+    // Only the x and y rows of R_WS reach the ground projection.
+    double R[6];
+    for (int i = 0; i < 6; ++i) R[i] = motion.R_WS(i, K);
+    Polygon2& polygon = polygons[k];
+    polygon.reserve(corners_S.size());
+    for (const Eigen::Vector3d& c : corners_S) {
+      polygon.emplace_back(motion.p_WS(0, K) + R[0] * c.x() + R[1] * c.y() + R[2] * c.z(),
+                           motion.p_WS(1, K) + R[3] * c.x() + R[4] * c.y() + R[5] * c.z());
+    }
+    // A sole seen from below (a foot turned over) would be clockwise; the hull restores CCW order.
+    if (Area(polygon) < 0.0) polygon = ConvexHull(polygon);
+  }
+  return polygons;
+}
 
 void ComputeSupport(ZmpAnalysis& a) {
   const std::size_t n = a.t.size();

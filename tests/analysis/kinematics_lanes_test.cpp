@@ -155,7 +155,7 @@ void CheckRandomTrees(bool free_root) {
   for (int trial = 0; trial < 30; ++trial) {
     const RobotModel model = RandomModel(rng, 14, free_root);
     const auto nq = static_cast<std::size_t>(model.nq());
-    KinematicsLanes lanes(model, {{0, 0}, {1, -1}}, kDt);  // the second foot without its sole
+    KinematicsLanes lanes(model, {0, 1}, kDt);
     // Two calls: the second's first lane pairs with the first's last for the raw orbital momentum.
     const ScalarSample* last_of_call_before = nullptr;
     std::vector<ScalarSample> expected_before;
@@ -188,13 +188,6 @@ void CheckRandomTrees(bool free_root) {
           ExpectLanes(foot, l, X_WS.p.data(), 3, "sensor position");
           ExpectMatrix(foot + 3 * kLanes, l, X_WS.R, "sensor rotation");
         }
-        const double* sole = out.data() + (lanes.foot_row(0) + 12) * kLanes;
-        const RigidTransform X_WF = CalcSolePose(model, data, model.soles[0]);
-        ExpectLanes(sole, l, X_WF.p.data(), 3, "sole position");
-        ExpectMatrix(sole + 3 * kLanes, l, X_WF.R, "sole rotation");
-        for (std::size_t r = 12; r < 24; ++r) {
-          EXPECT_TRUE(std::isnan(out[(lanes.foot_row(1) + r) * kLanes + l])) << "the foot without a sole, row " << r;
-        }
       }
       expected_before = std::move(expected);
       last_of_call_before = &expected_before.back();
@@ -213,7 +206,7 @@ TEST(KinematicsLanes, AnUnknownAngleStaysInItsLane) {
   const RobotModel model = RandomModel(rng, 8, true);
   const auto nq = static_cast<std::size_t>(model.nq());
   ASSERT_GT(nq, 0u);
-  KinematicsLanes lanes(model, {{0, 0}}, kDt);
+  KinematicsLanes lanes(model, {0}, kDt);
   LaneInputs in(nq);
   for (std::size_t l = 0; l < kLanes; ++l) {
     for (int r = 0; r < 3; ++r) in.base[static_cast<std::size_t>(4 * r) * kLanes + l] = 1.0;  // R_WB = I

@@ -2,7 +2,7 @@
 /// @file
 /// The robot's motion over a trial, sample by sample: the whole-body CoM, the links' angular
 /// momentum about it (as point masses, and their spin about their own CoMs), and the foot sensors'
-/// and soles' poses, from the model and the logged base pose and joint positions. This is the one
+/// poses, from the model and the logged base pose and joint positions. This is the one
 /// place the analysis runs kinematics; everything after it works on series.
 
 #include <cstdint>
@@ -45,11 +45,11 @@ struct FootGeometry {
   Eigen::Vector3d p_ScomBelow_S{Eigen::Vector3d::Zero()};
 };
 
+/// A foot's sensor pose over the trial (its sole is on the sensor's link, so the sole's pose is
+/// the sensor's times a fixed transform).
 struct FootMotion {
   SeriesRows p_WS;  ///< 3 x n sensor origin [m]
   SeriesRows R_WS;  ///< 9 x n sensor rotation, row-major entries R00 R01 ... R22
-  SeriesRows p_WF;  ///< 3 x n sole origin (NaN when the foot has no sole)
-  SeriesRows R_WF;  ///< 9 x n sole rotation
 };
 
 struct TrialMotion {
