@@ -385,7 +385,7 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   std::vector<double> lane_out(lanes.output_rows() * KinematicsLanes::kLanes);
   std::vector<unsigned char> known(kBlockSamples);
   const auto rows_at = [](const BlockRows& m, Eigen::Index j) {
-    return LaneRows{m.data() + j, static_cast<std::size_t>(kBlockSamples)};
+    return LaneRows{m.size() > 0 ? m.data() + j : nullptr, static_cast<std::size_t>(kBlockSamples)};
   };
   for (Eigen::Index first = 0; first < N; first += kBlockSamples) {
     const Eigen::Index count = std::min(kBlockSamples, N - first);
@@ -413,7 +413,8 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
       known[static_cast<std::size_t>(j)] = sample_known;
     }
     for (Eigen::Index j = 0; j < count; j += KinematicsLanes::kLanes) {
-      const LaneRows rates_at{rates.data() + first + j, static_cast<std::size_t>(rates.cols())};
+      // (No rows without joints: no pointer into them either.)
+      const LaneRows rates_at{nq > 0 ? rates.data() + first + j : nullptr, static_cast<std::size_t>(rates.cols())};
       lanes.Compute(rows_at(q_block, j), rows_at(cos_block, j), rows_at(sin_block, j), rates_at,
                     rows_at(base_block, j), lane_out.data());
       outputs.Store(first + j, std::min<Eigen::Index>(KinematicsLanes::kLanes, count - j), lane_out.data());

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/random_tree.h"
 #include "support/test_paths.h"
 #include "zmpkit/analysis/analysis.h"
 #include "zmpkit/model/kinematics.h"
@@ -243,6 +244,52 @@ TEST(AnalysisTest, ATrialOfOneSampleIsAnError) {
   EXPECT_FALSE(Analyze(standing.trial, AnalysisOptions{}, sink, "one.yaml").has_value());
   ASSERT_EQ(sink.error_count(), 1u);
   EXPECT_NE(sink.diagnostics()[0].message.find("1 sample"), std::string::npos) << sink.diagnostics()[0].message;
+}
+
+// A model without joints (one free body, a thrown box): no joint channel is needed, the motion is
+// the base's alone, and one body has no orbital momentum, so Eq.4 is Eq.5.
+TEST(AnalysisTest, AModelWithoutJointsIsTheBaseAlone) {
+  auto model = std::make_shared<RobotModel>();
+  model->name = "box";
+  model->links.push_back(testing::MakeLink("box", -1, JointType::kFree, {0, 0, 0}, {0, 0, 1}, -1, 3.0, {0.01, 0.0, 0.0}));
+  model->links[0].I_Lcom_L = Eigen::Vector3d(0.02, 0.03, 0.04).asDiagonal();
+  const std::size_t n = 200;
+  const double dt = 0.01;
+  TrialBuilder builder("box");
+  TimeBase time;
+  Eigen::MatrixXd p(3, static_cast<Eigen::Index>(n)), rpy(3, static_cast<Eigen::Index>(n));
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    time.t.push_back(t);
+    p.col(static_cast<Eigen::Index>(k)) = Eigen::Vector3d(0.1 * std::sin(2.0 * t), 0.05 * t, 0.6 + 0.02 * std::cos(3.0 * t));
+    rpy.col(static_cast<Eigen::Index>(k)) = Eigen::Vector3d(0.1 * std::sin(t), 0.2 * std::sin(1.5 * t), 0.3 * t);
+  }
+  builder.SetTime(time).SetModel(model);
+  builder.AddChannel(MakeChannel(Role::kBasePosition, "", {"x", "y", "z"}, p));
+  builder.AddChannel(MakeChannel(Role::kBaseRpy, "", {"roll", "pitch", "yaw"}, rpy));
+  CollectingSink sink;
+  std::optional<Trial> trial = builder.Build(sink);
+  ASSERT_TRUE(trial.has_value());
+  std::optional<ZmpAnalysis> a = Analyze(*trial, AnalysisOptions{}, sink, "box");
+  ASSERT_TRUE(a.has_value());
+  EXPECT_EQ(sink.error_count(), 0u);
+  for (const auto& [eq4, eq5] : {std::pair{"zmp_eq4", "zmp_eq5"}, std::pair{"zmp_eq4_raw", "zmp_eq5_raw"}}) {
+    const ZmpSeries* four = a->FindZmp(eq4);
+    const ZmpSeries* five = a->FindZmp(eq5);
+    ASSERT_NE(four, nullptr);
+    ASSERT_NE(five, nullptr);
+    EXPECT_EQ(four->undefined, 0u) << eq4;
+    for (Eigen::Index k = 0; k < four->p.cols(); ++k) {
+      ASSERT_NEAR(four->p(0, k), five->p(0, k), 1e-12) << eq4 << " at " << k;
+      ASSERT_NEAR(four->p(1, k), five->p(1, k), 1e-12) << eq4 << " at " << k;
+    }
+  }
+  // Turning, the box's spin moves the full ZMP off Eq.4.
+  double largest_spin_shift = 0.0;
+  for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(n); ++k) {
+    largest_spin_shift = std::max(largest_spin_shift, (a->FindZmp("zmp_full")->p.col(k) - a->FindZmp("zmp_eq4")->p.col(k)).norm());
+  }
+  EXPECT_GT(largest_spin_shift, 1e-5);
 }
 
 }  // namespace
