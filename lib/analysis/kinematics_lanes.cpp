@@ -157,9 +157,9 @@ ZMPKIT_LANES_INLINE void StoreRows(double* link, std::size_t first, const Double
   for (int k = 0; k < count; ++k) Store(link + (first + static_cast<std::size_t>(k)) * kL, v[k]);
 }
 
-// Passes over the links, each with few enough values alive to stay in registers (one pass doing
-// all of it kept a third of its instructions busy moving vectors to and from the stack): the poses
-// (and the whole-body CoM), the velocities, then each of the momenta.
+// Passes over the links, each with fewer vectors alive at once than one pass doing all of it
+// would hold (16 AVX2 registers): the poses (and the whole-body CoM), the velocities, then each of
+// the momenta. Each pass reads what the one before left in the work area.
 ZMPKIT_VECTOR_CLONES void Pass(const Model& model, double* work, LaneRows q, LaneRows cos_q, LaneRows sin_q,
                                LaneRows rates, LaneRows base, std::size_t nq, double* out) {
   const auto row_of = [work](std::size_t link) { return work + link * kLinkRows * kL; };
