@@ -18,7 +18,6 @@ using lanes_detail::Step;
 constexpr std::size_t kL = KinematicsLanes::kLanes;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // A link's rows in the work area (LinkRow, below).
-using Long4 = long long __attribute__((vector_size(32)));
 constexpr std::size_t kLinkRows = 33;
 
 #define ZMPKIT_LANES_INLINE inline __attribute__((always_inline))
@@ -345,9 +344,10 @@ ZMPKIT_VECTOR_CLONES void Pass(const Model& model, double* work, LaneRows q, Lan
     LoadRows(last, link, kFromCom, 3);
     for (int k = 0; k < 3; ++k) {
       r[k] -= com[k];
-      // Lanes 3 of `last` and 0-2 of r: each lane's sample before.
-      before[k] = __builtin_shuffle(last[k], r[k], Long4{3, 4, 5, 6});
-      before[k] *= step.mass * per_step;
+      // Lane 3 of `last` and lanes 0-2 of r: each lane's sample before (element by element, which
+      // GCC and Clang both turn into shuffles; their shuffle builtins differ).
+      const double scale = step.mass * per_step;
+      before[k] = Double4{last[k][3] * scale, r[k][0] * scale, r[k][1] * scale, r[k][2] * scale};
     }
     AddCross(before, r, between);
     StoreRows(link, kFromCom, r, 3);
