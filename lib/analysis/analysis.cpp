@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "analysis/comparisons.h"
 #include "analysis/support.h"
@@ -151,6 +152,18 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
   reference_options.h_ref_m = options.h_ref_m;
   reference_options.min_vertical_force_ratio = options.min_vertical_force_ratio;
   a.reference = ComputeReferenceZmps(a.motion, differentiator, reference_options);
+  // The reference ZMPs come from the model's kinematics over the logged joints and base; logged link
+  // positions are not read (yet): say so rather than leave them unused without a word.
+  std::vector<std::string> logged_links;
+  for (const Channel& channel : trial.channels()) {
+    if (channel.key.role == Role::kLinkPosition) logged_links.push_back(channel.key.qualifier);
+  }
+  if (!logged_links.empty()) {
+    sink.Note(path, 0, 0, fmt::format("the trial's {} link_position channel{} ({}) {} not used: the reference ZMPs "
+                                      "come from the model's kinematics over the joints and base",
+                                      logged_links.size(), logged_links.size() == 1 ? "" : "s",
+                                      fmt::join(logged_links, ", "), logged_links.size() == 1 ? "is" : "are"));
+  }
 
   // The feet: wrench → CoP, contact, events.
   const RobotModel& model = *trial.model();

@@ -292,5 +292,25 @@ TEST(AnalysisTest, AModelWithoutJointsIsTheBaseAlone) {
   EXPECT_GT(largest_spin_shift, 1e-5);
 }
 
+// Logged link positions are not what the reference ZMPs come from (the kinematics are): the analysis
+// says it leaves them unused, naming them, instead of dropping them without a word.
+TEST(AnalysisTest, UnusedLinkPositionsAreNamedInANote) {
+  const StandingTrial standing = MakeStandingTrial(50, 0.01);
+  TrialBuilder builder("standing");
+  builder.SetTime(standing.trial.time()).SetSettings(standing.trial.settings()).SetModel(standing.trial.model());
+  for (const Channel& c : standing.trial.channels()) builder.AddChannel(c);
+  builder.AddChannel(MakeChannel(Role::kLinkPosition, "WAIST", {"x", "y", "z"}, Eigen::MatrixXd::Zero(3, 50)));
+  CollectingSink sink;
+  std::optional<Trial> trial = builder.Build(sink);
+  ASSERT_TRUE(trial.has_value());
+  ASSERT_TRUE(Analyze(*trial, AnalysisOptions{}, sink, "standing").has_value());
+  bool named = false;
+  for (const Diagnostic& d : sink.diagnostics()) {
+    named = named || (d.severity == Severity::kNote && d.message.find("link_position") != std::string::npos &&
+                      d.message.find("WAIST") != std::string::npos);
+  }
+  EXPECT_TRUE(named);
+}
+
 }  // namespace
 }  // namespace zmpkit

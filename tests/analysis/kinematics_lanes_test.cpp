@@ -1,5 +1,5 @@
 // The four-sample kinematics of the analysis (lib/analysis/kinematics_lanes.h) against the scalar
-// forward pass and velocities of zmpkit/model/kinematics.h, one sample at a time, on random trees
+// forward pass, velocities and momentum of zmpkit/model/kinematics.h, one sample at a time, on random trees
 // (every kind of joint, rotated joint frames, joint-to-link offsets, full inertias), with a free
 // root and with a fixed one.
 
@@ -55,7 +55,7 @@ ScalarSample Scalar(const RobotModel& model, const RigidTransform& X_WB, const s
   return sample;
 }
 
-// `links` random links, some massless, a sensor and a sole on each of two links.
+// `links` random links, some massless, a sensor on each of the last two links.
 RobotModel RandomModel(std::mt19937& rng, int links, bool free_root) {
   RobotModel model = testing::RandomTree(rng, links);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -72,8 +72,6 @@ RobotModel RandomModel(std::mt19937& rng, int links, bool free_root) {
     const int link = static_cast<int>(model.links.size()) - 1 - f;
     model.sensors.push_back({"s" + std::to_string(f), Sensor::Type::kForceTorque, -1, link,
                              {RpyToRotation(u(rng), u(rng), u(rng)), {u(rng), u(rng), u(rng)}}});
-    model.soles.push_back({"sole" + std::to_string(f), link, {RpyToRotation(u(rng), u(rng), u(rng)), {u(rng), u(rng), u(rng)}},
-                           {}, "test"});
   }
   return model;
 }
