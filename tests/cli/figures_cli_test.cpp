@@ -87,8 +87,17 @@ TEST(FiguresCli, AFolderWhereAFigureShouldBeStopsWithAnOutputError) {
   ASSERT_TRUE(NoCrash(run)) << run.err;
   EXPECT_EQ(run.exit_code, 4) << run.err;
   EXPECT_TRUE(Contains(run.err, blocked.string() + ": error: cannot write pdf figure")) << run.err;
-  // One error, not one per file: it stops at the first file it cannot write.
-  EXPECT_EQ(Lines(run.err).size(), 2u) << run.err;
+  // One error, not one per file: it stops at the first file it cannot write. The rest is notes (the
+  // sample trial's link positions, which the analysis names as unused).
+  std::size_t errors = 0;
+  for (const std::string& line : Lines(run.err)) {
+    if (Contains(line, ": error: ")) {
+      ++errors;
+    } else {
+      EXPECT_TRUE(Contains(line, ": note: ")) << line;
+    }
+  }
+  EXPECT_EQ(errors, 2u) << run.err;
   EXPECT_TRUE(Contains(run.err, "zmpkit figures: error: stopped at " + blocked.string())) << run.err;
   EXPECT_FALSE(fs::exists(fs::path(out) / "top_view.png"));  // nothing after it
   EXPECT_TRUE(fs::exists(fs::path(out) / "fig3_reference_zmp.png"));  // what came before stays
