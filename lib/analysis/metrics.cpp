@@ -62,8 +62,6 @@ class ErrorAccumulator {
   double max_abs_time_s_{kNaN};
 };
 
-using Mask4 = long long __attribute__((vector_size(32)));  // all ones or all zeros per lane
-
 /// Three ErrorAccumulators side by side, one per vector lane (x, y and planar; the fourth lane is
 /// idle): lane l makes exactly the operations ErrorAccumulator::Add would make on its own errors,
 /// the samples a lane does not use leaving it as it was. One vector division serves the three

@@ -4,7 +4,11 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <span>
+#include <vector>
 
+#include "analysis/polygon_lanes.h"
+#include "analysis/vector_clones.h"
 #include "zmpkit/core/assert.h"
 
 namespace zmpkit {
@@ -15,14 +19,25 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // The series whose margin to the support polygon the analysis reports.
 const char* const kMarginSeries[] = {"zmp_actual", "zmp_eq4", "zmp_full", "zmp_eq5", "zmp_eq6", "planned_zmp"};
 
-std::vector<double> MarginOf(const std::vector<Polygon2>& support, const SeriesRows& p) {
-  std::vector<double> margin(support.size(), kNaN);
+// The margins of several series (2 x n each: x, y) to the support polygon of every sample, each
+// series' margin NaN where the polygon is empty or its point unknown: four series per pass over a
+// polygon's edges (SignedDistanceLanes).
+ZMPKIT_VECTOR_CLONES void MarginsOf(const std::vector<Polygon2>& support, std::span<const SeriesRows* const> series,
+                                    std::span<double* const> margins) {
+  const Double4 nan = {kNaN, kNaN, kNaN, kNaN};
   for (std::size_t k = 0; k < support.size(); ++k) {
     const auto K = static_cast<Eigen::Index>(k);
-    if (support[k].empty() || !std::isfinite(p(0, K)) || !std::isfinite(p(1, K))) continue;
-    margin[k] = SignedDistance(support[k], Eigen::Vector2d(p(0, K), p(1, K)));
+    for (std::size_t first = 0; first < series.size(); first += 4) {
+      const std::size_t count = std::min<std::size_t>(4, series.size() - first);
+      Double4 x = nan, y = nan, distance;
+      for (std::size_t l = 0; l < count; ++l) {
+        x[l] = (*series[first + l])(0, K);
+        y[l] = (*series[first + l])(1, K);
+      }
+      SignedDistanceLanes(support[k], x, y, distance);
+      for (std::size_t l = 0; l < count; ++l) margins[first + l][k] = distance[l];
+    }
   }
-  return margin;
 }
 
 }  // namespace
@@ -68,10 +83,19 @@ void ComputeSupport(ZmpAnalysis& a) {
     if (!corners.empty()) ConvexHull(corners, a.support_W[k]);
   }
   if (a.feet.empty()) return;
+  const std::size_t first_margin = a.margins.size();
+  std::vector<const SeriesRows*> series;
   for (const char* name : kMarginSeries) {
-    if (const ZmpSeries* series = a.FindZmp(name)) a.margins.emplace_back(name, MarginOf(a.support_W, series->p));
+    if (const ZmpSeries* zmp = a.FindZmp(name)) {
+      a.margins.emplace_back(name, std::vector<double>(n));
+      series.push_back(&zmp->p);
+    }
   }
-  a.margins.emplace_back("com", MarginOf(a.support_W, a.reference.com.topRows(2)));
+  a.margins.emplace_back("com", std::vector<double>(n));
+  series.push_back(&a.reference.com);  // rows x, y, z: the first two are its ground projection
+  std::vector<double*> margins;
+  for (std::size_t m = first_margin; m < a.margins.size(); ++m) margins.push_back(a.margins[m].second.data());
+  MarginsOf(a.support_W, series, margins);
 }
 
 void FlagSpikes(ZmpAnalysis& a) {

@@ -6,7 +6,9 @@
 // multiply-add, so both copies give the same results to the bit. GCC only: Clang (14) does not
 // clone function templates, and builds the baseline copy alone.
 
+#include <cstddef>
 #include <cstring>
+#include <limits>
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(ZMPKIT_NO_VECTOR_CLONES)
 #define ZMPKIT_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
@@ -24,7 +26,35 @@ namespace zmpkit {
 /// from a helper, whose ABI would differ between the copies.
 using Double4 = double __attribute__((vector_size(32)));
 
+// The helpers below are inlined into each clone of their caller, so they run in its vector width.
+#define ZMPKIT_LANES_INLINE inline __attribute__((always_inline))
+
+/// All ones or all zeros per lane: what comparing two Double4 gives, and what `mask ? a : b` takes.
+using Mask4 = long long __attribute__((vector_size(32)));
+
 /// v = p[0..3], unaligned.
-inline void Load4(Double4& v, const double* p) { std::memcpy(&v, p, sizeof v); }
+ZMPKIT_LANES_INLINE void Load4(Double4& v, const double* p) { std::memcpy(&v, p, sizeof v); }
+
+/// The `count` (1..4) values from p on, the lanes past them NaN: the last, short block of a series.
+ZMPKIT_LANES_INLINE void LoadLanes(Double4& v, const double* p, std::size_t count) {
+  if (count == 4) {
+    Load4(v, p);
+    return;
+  }
+  for (std::size_t l = 0; l < 4; ++l) v[l] = l < count ? p[l] : std::numeric_limits<double>::quiet_NaN();
+}
+
+/// Every `stride`-th value from p on (one component of a sample-major matrix), as LoadLanes.
+ZMPKIT_LANES_INLINE void LoadStridedLanes(Double4& v, const double* p, std::size_t stride, std::size_t count) {
+  for (std::size_t l = 0; l < 4; ++l) v[l] = l < count ? p[l * stride] : std::numeric_limits<double>::quiet_NaN();
+}
+
+/// p[0 .. count) = the first `count` lanes of v.
+ZMPKIT_LANES_INLINE void StoreLanes(const Double4& v, double* p, std::size_t count) {
+  std::memcpy(p, &v, count * sizeof(double));
+}
+
+/// finite = the lanes of v that hold a finite value (x − x is NaN for NaN and ±∞).
+ZMPKIT_LANES_INLINE void FiniteLanes(Mask4& finite, const Double4& v) { finite = (v - v) == Double4{0.0, 0.0, 0.0, 0.0}; }
 
 }  // namespace zmpkit
