@@ -34,17 +34,10 @@ LagEstimate EstimateLagCoarseToFine(std::span<const double> a, std::span<const d
   const std::vector<double> a_coarse = decimate(a), b_coarse = decimate(b);
   const LagEstimate coarse = EstimateLag(a_coarse, b_coarse, dt * static_cast<double>(block), max_lag_s);
   if (!std::isfinite(coarse.lag_s)) return coarse;
-  // a(t) ≈ b(t − lag): shift b by the coarse lag, then find the remainder at full rate.
-  const auto shift = static_cast<std::ptrdiff_t>(std::lround(coarse.lag_s / dt));
-  const auto n = static_cast<std::ptrdiff_t>(b.size());
-  std::vector<double> b_shifted(b.size(), std::numeric_limits<double>::quiet_NaN());
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
-    if (k - shift >= 0 && k - shift < n) b_shifted[static_cast<std::size_t>(k)] = b[static_cast<std::size_t>(k - shift)];
-  }
+  // a(t) ≈ b(t − lag): search again at full rate around the coarse lag, reading b where it lies.
   // The coarse peak is interpolated to a tenth of a block or better: ±3 samples cover the rest.
-  LagEstimate fine = EstimateLag(a, b_shifted, dt, 3.5 * dt);
-  if (std::isfinite(fine.lag_s)) fine.lag_s += static_cast<double>(shift) * dt;
-  return fine;
+  const auto shift = static_cast<std::ptrdiff_t>(std::lround(coarse.lag_s / dt));
+  return EstimateLagAround(a, b, shift, dt, 3.5 * dt);
 }
 
 // The phases each comparison is also made in, in the order they are reported after "all".

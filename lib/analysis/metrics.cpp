@@ -122,40 +122,47 @@ std::span<const double> Reciprocals(std::size_t count) {
   return {table.data(), count + 1};
 }
 
-// Inlined into each clone of its caller (vector_clones.h).
-#define ZMPKIT_METRICS_INLINE inline __attribute__((always_inline))
-
 /// The normalised correlation of the pairs (a[i], b[i - lag]) where both are defined.
 struct LagCorrelation {
   double correlation{kNaN};
   std::size_t pairs{0};
 };
 
-/// Four samples of a signal from `x[first]` on, made zero-mean: `value` is x − mean where x is
-/// finite and 0 elsewhere (and outside x), `defined` 1 or 0, so the correlation sums run without
-/// branches and a missing sample contributes nothing.
-ZMPKIT_METRICS_INLINE void Centered4(std::span<const double> x, std::ptrdiff_t first, double mean, Double4& value,
-                                     Double4& defined) {
-  Double4 raw;
-  const auto n = static_cast<std::ptrdiff_t>(x.size());
-  if (first >= 0 && first + 4 <= n) {
-    Load4(raw, x.data() + first);
-  } else {
-    for (int l = 0; l < 4; ++l) raw[l] = first + l >= 0 && first + l < n ? x[static_cast<std::size_t>(first + l)] : kNaN;
+/// A signal made zero-mean for the correlation sums, with `pad` zeros on either side: `value` is
+/// x − mean where x is finite and 0 elsewhere (and outside x), `defined` 1 or 0, so the sums run
+/// without branches and a missing sample contributes nothing. Kept per thread between calls, so
+/// the searches of a long trial fault in its pages once.
+struct CentredSignal {
+  std::vector<double> value, defined;
+  std::size_t pad{0};
+
+  void Assign(std::span<const double> x, double mean, std::size_t padding) {
+    pad = padding;
+    // Grown, never shrunk: the coarse and the fine searches take turns, and a vector grown again
+    // would zero what the loop below overwrites.
+    const std::size_t size = x.size() + 2 * pad;
+    if (value.size() < size) {
+      value.resize(size);
+      defined.resize(size);
+    }
+    for (std::vector<double>* v : {&value, &defined}) {
+      std::fill_n(v->begin(), pad, 0.0);
+      std::fill_n(v->begin() + static_cast<std::ptrdiff_t>(pad + x.size()), pad, 0.0);
+    }
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const bool known = std::isfinite(x[i]);
+      value[pad + i] = known ? x[i] - mean : 0.0;
+      defined[pad + i] = known ? 1.0 : 0.0;
+    }
   }
-  const Double4 zero = {0.0, 0.0, 0.0, 0.0}, one = {1.0, 1.0, 1.0, 1.0};
-  const Double4 means = {mean, mean, mean, mean};
-  const Mask4 known = (raw - raw) == zero;  // false for NaN and ±∞
-  value = known ? raw - means : zero;
-  defined = known ? one : zero;
-}
+};
 
 /// The correlation of the pairs (a[i], b[i - shift - lag]) for every lag -max_lag..max_lag (entry
 /// max_lag + lag). Eight lags per pass over a: each lag's sums are a chain of dependent adds, and
 /// side by side, in registers, they overlap (and vectorise) instead of waiting on each other;
 /// eight is the ±3 samples of the fine search in one pass. For one sample of a, the eight lags'
-/// partners are eight neighbouring samples of b, read where they lie (centred on the fly: no copy
-/// of either signal is made); each lag's sums add their terms in the order of a's samples.
+/// partners are eight neighbouring samples of b, read from b centred once (CentredSignal); each
+/// lag's sums add their terms in the order of a's samples.
 ZMPKIT_VECTOR_CLONES std::vector<LagCorrelation> CorrelateAtLags(std::span<const double> a, double mean_a,
                                                                  std::span<const double> b, double mean_b,
                                                                  std::ptrdiff_t shift, std::size_t max_lag) {
@@ -164,6 +171,13 @@ ZMPKIT_VECTOR_CLONES std::vector<LagCorrelation> CorrelateAtLags(std::span<const
   constexpr std::size_t kGroup = 8;
   std::vector<double> sum_ab(lags, 0.0), sum_aa(lags, 0.0), sum_bb(lags, 0.0), pairs(lags, 0.0);
   const auto top = static_cast<std::ptrdiff_t>(max_lag);
+  // Partners run from b[-shift - (lags - 1 + kGroup - 1 - top)] to b[n - 1 - shift + top]: the
+  // padding covers both ends (a partner outside b is a missing sample).
+  thread_local CentredSignal centred_b;
+  const std::size_t pad = static_cast<std::size_t>(std::abs(shift)) + max_lag + 2 * kGroup;
+  centred_b.Assign(b, mean_b, pad);
+  const double* const b_value = centred_b.value.data() + pad;
+  const double* const b_defined = centred_b.defined.data() + pad;
   for (std::size_t first = 0; first < lags; first += kGroup) {
     // Lane g of the *0 vectors holds lag `highest` − g, of the *1 vectors `highest` − 4 − g: the
     // partners b[i − shift − lag] then run forward through b.
@@ -178,8 +192,10 @@ ZMPKIT_VECTOR_CLONES std::vector<LagCorrelation> CorrelateAtLags(std::span<const
       const Double4 a_defined = {defined, defined, defined, defined};
       const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(i) - shift - highest;
       Double4 vb0, vb1, b_known0, b_known1;
-      Centered4(b, at, mean_b, vb0, b_known0);
-      Centered4(b, at + 4, mean_b, vb1, b_known1);
+      Load4(vb0, b_value + at);
+      Load4(vb1, b_value + at + 4);
+      Load4(b_known0, b_defined + at);
+      Load4(b_known1, b_defined + at + 4);
       ab0 += va * vb0;  // 0 unless both are defined
       ab1 += va * vb1;
       aa0 += va_square * b_known0;
