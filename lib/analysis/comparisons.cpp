@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "zmpkit/core/assert.h"
+
 namespace zmpkit {
 namespace {
 
@@ -110,13 +112,13 @@ void CheckSensors(ZmpAnalysis& a) {
                                     a.options.contact.on_threshold_N)});
     // A sensor frame turned or offset puts the CoP of a loaded foot outside its sole.
     if (foot.geometry.sole_index < 0) continue;
+    ZMPKIT_DEMAND_MSG(foot.cop_exact_sole_margin.size() == n, "the flags step measured the CoP's sole margins");
     std::size_t inside = 0, loaded = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const auto K = static_cast<Eigen::Index>(k);
       if (!foot.contact.in_contact[k] || !std::isfinite(foot.cop.exact.p(0, K)) || foot.sole_W[k].empty()) continue;
       ++loaded;
-      const double margin = SignedDistance(foot.sole_W[k], foot.cop.exact.p.col(K));
-      if (margin >= -a.options.spikes.max_outside_sole_m) ++inside;
+      if (foot.cop_exact_sole_margin[k] >= -a.options.spikes.max_outside_sole_m) ++inside;
     }
     const double share = loaded > 0 ? static_cast<double>(inside) / static_cast<double>(loaded) : 1.0;
     a.sanity.push_back({"sensor_frame:" + foot.geometry.sensor, share >= 0.95, share,

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "zmpkit/core/assert.h"
 
 namespace zmpkit {
 
@@ -63,6 +66,77 @@ std::vector<Flag> FlagNearZeroForce(std::string_view foot, std::span<const doubl
     }
   }
   return flags;
+}
+
+std::vector<ThresholdSweepRow> SweepForceThresholdOfDistances(std::span<const double> fz, const SeriesRows& cop_eq8,
+                                                              std::span<const double> sole_signed_distance,
+                                                              std::span<const double> thresholds, double dt,
+                                                              double outside_tolerance) {
+  const std::size_t n = fz.size();
+  ZMPKIT_DEMAND(static_cast<std::size_t>(cop_eq8.cols()) == n && sole_signed_distance.size() == n);
+  // A sample is kept at threshold t when its CoP is known and F_z ≥ t: at every threshold up to its
+  // F_z. So one pass over the samples finds each one's level, the number of (sorted) thresholds it
+  // passes, and a histogram by level gives every threshold's counts; a step between two samples is
+  // kept at the thresholds both pass, up to the lower level. The counts and maxima are exact, as
+  // a pass per threshold would find them.
+  std::vector<double> sorted;
+  for (double t : thresholds) {
+    if (!std::isnan(t)) sorted.push_back(t);  // a NaN threshold keeps nothing
+  }
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t levels = sorted.size() + 1;
+  std::vector<std::size_t> kept_at_level(levels, 0), outside_at_level(levels, 0);
+  std::vector<double> fastest_at_level(levels, 0.0);
+  constexpr std::size_t kUnknown = std::numeric_limits<std::size_t>::max();
+  std::size_t level_before = kUnknown;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto K = static_cast<Eigen::Index>(k);
+    const bool cop_known = std::isfinite(fz[k]) && std::isfinite(cop_eq8(0, K)) && std::isfinite(cop_eq8(1, K));
+    if (!cop_known) {
+      level_before = kUnknown;
+      continue;
+    }
+    const auto level = static_cast<std::size_t>(std::upper_bound(sorted.begin(), sorted.end(), fz[k]) - sorted.begin());
+    ++kept_at_level[level];
+    if (-sole_signed_distance[k] > outside_tolerance) ++outside_at_level[level];  // NaN: no sole
+    if (level_before != kUnknown) {
+      // hypot's overflow care costs several times the rest here; CoP steps are metres.
+      const double dx = cop_eq8(0, K) - cop_eq8(0, K - 1), dy = cop_eq8(1, K) - cop_eq8(1, K - 1);
+      const std::size_t both = std::min(level, level_before);
+      fastest_at_level[both] = std::max(fastest_at_level[both], std::sqrt(dx * dx + dy * dy) / dt);
+    }
+    level_before = level;
+  }
+  // Sorted threshold j keeps the samples and steps of every level above j.
+  std::vector<std::size_t> kept(sorted.size()), outside(sorted.size());
+  std::vector<double> fastest(sorted.size());
+  std::size_t kept_sum = 0, outside_sum = 0;
+  double fastest_above = 0.0;
+  for (std::size_t j = sorted.size(); j-- > 0;) {
+    kept_sum += kept_at_level[j + 1];
+    outside_sum += outside_at_level[j + 1];
+    fastest_above = std::max(fastest_above, fastest_at_level[j + 1]);
+    kept[j] = kept_sum;
+    outside[j] = outside_sum;
+    fastest[j] = fastest_above;
+  }
+  std::vector<ThresholdSweepRow> rows;
+  for (double threshold : thresholds) {
+    ThresholdSweepRow row;
+    row.threshold_N = threshold;
+    if (std::isnan(threshold)) {
+      row.masked_samples = n;
+    } else {
+      // The first of equal thresholds: every one of them keeps the same samples.
+      const auto j = static_cast<std::size_t>(std::lower_bound(sorted.begin(), sorted.end(), threshold) - sorted.begin());
+      row.masked_samples = n - kept[j];
+      row.max_cop_speed_mps = fastest[j];
+      row.outside_sole_samples = outside[j];
+    }
+    row.masked_time_s = static_cast<double>(row.masked_samples) * dt;
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 }  // namespace zmpkit

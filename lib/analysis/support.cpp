@@ -40,6 +40,21 @@ ZMPKIT_VECTOR_CLONES void MarginsOf(const std::vector<Polygon2>& support, std::s
   }
 }
 
+// Two points' signed distances to a foot's sole at every sample (the exact and the Eq.8 CoP), in
+// one pass over each sole's edges; NaN where a point is unknown or the sole empty.
+ZMPKIT_VECTOR_CLONES void SoleMarginsOf(const std::vector<Polygon2>& sole, const SeriesRows& first,
+                                        const SeriesRows& second, std::span<double> first_margin,
+                                        std::span<double> second_margin) {
+  for (std::size_t k = 0; k < sole.size(); ++k) {
+    const auto K = static_cast<Eigen::Index>(k);
+    const Double4 x = {first(0, K), second(0, K), kNaN, kNaN}, y = {first(1, K), second(1, K), kNaN, kNaN};
+    Double4 distance;
+    SignedDistanceLanes(sole[k], x, y, distance);
+    first_margin[k] = distance[0];
+    second_margin[k] = distance[1];
+  }
+}
+
 }  // namespace
 
 std::vector<Polygon2> SolePolygonsInWorld(const RobotModel& model, const FootGeometry& foot, const FootMotion& motion) {
@@ -103,13 +118,22 @@ void FlagSpikes(ZmpAnalysis& a) {
   auto append = [&](std::vector<Flag> more) {
     a.flags.insert(a.flags.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
   };
-  for (const FootAnalysis& foot : a.feet) {
+  a.sweep.clear();
+  for (FootAnalysis& foot : a.feet) {
     const std::string& s = foot.geometry.sensor;
     append(FlagNearZeroForce(s, foot.fz, foot.contact.in_contact));
     append(FlagJumps("cop_eq8_unmasked:" + s, foot.cop.eq8_unmasked.p, a.dt, spikes.max_speed_mps));
     append(FlagJumps("cop_exact:" + s, foot.cop.exact.p, a.dt, spikes.max_speed_mps));
-    auto sole = [&foot](std::size_t k) -> const Polygon2& { return foot.sole_W[k]; };
-    append(FlagOutside("cop_exact:" + s, FlagCause::kOutsideSole, foot.cop.exact.p, sole, spikes.max_outside_sole_m));
+    // The exact CoP's distance to the sole flags it outside; the unmasked Eq.8 CoP's goes into the
+    // force-threshold sweep.
+    const std::size_t n = foot.sole_W.size();
+    std::vector<double> eq8_margin(n);
+    foot.cop_exact_sole_margin.resize(n);
+    SoleMarginsOf(foot.sole_W, foot.cop.exact.p, foot.cop.eq8_unmasked.p, foot.cop_exact_sole_margin, eq8_margin);
+    append(FlagOutsideDistance("cop_exact:" + s, FlagCause::kOutsideSole, foot.cop_exact_sole_margin,
+                               spikes.max_outside_sole_m));
+    a.sweep.push_back(SweepForceThresholdOfDistances(foot.fz, foot.cop.eq8_unmasked.p, eq8_margin,
+                                                     a.options.sweep_thresholds_N, a.dt, spikes.max_outside_sole_m));
   }
   auto support = [&a](std::size_t k) -> const Polygon2& { return a.support_W[k]; };
   for (const char* name : {"zmp_actual", "zmp_actual_unmasked", "zmp_eq4_raw", "zmp_eq4", "zmp_full"}) {
@@ -125,12 +149,6 @@ void FlagSpikes(ZmpAnalysis& a) {
     } else {
       append(FlagOutside(name, FlagCause::kOutsideSupport, series->p, support, 0.0));
     }
-  }
-  a.sweep.clear();
-  for (const FootAnalysis& foot : a.feet) {
-    auto sole = [&foot](std::size_t k) -> const Polygon2& { return foot.sole_W[k]; };
-    a.sweep.push_back(SweepForceThreshold(foot.fz, foot.cop.eq8_unmasked.p, sole, a.options.sweep_thresholds_N, a.dt,
-                                          spikes.max_outside_sole_m));
   }
 }
 

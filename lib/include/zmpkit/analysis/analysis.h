@@ -66,6 +66,10 @@ struct FootAnalysis {
   std::vector<ContactEvent> events;
   /// The sole's polygon in world per sample (empty when the foot has no sole or is unknown).
   std::vector<Polygon2> sole_W;
+  /// The exact CoP's signed distance to the sole per sample [m] (positive inside; NaN where the
+  /// CoP is masked or unknown, or the foot has no sole): what the outside-sole flags and the sensor
+  /// frame check read.
+  std::vector<double> cop_exact_sole_margin;
 };
 
 /// One comparison of two series, per axis and in the plane, overall and per phase.

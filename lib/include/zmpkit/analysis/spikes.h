@@ -67,6 +67,12 @@ template <typename PolygonAt>
 std::vector<ThresholdSweepRow> SweepForceThreshold(std::span<const double> fz, const SeriesRows& cop_eq8,
                                                    PolygonAt sole_polygons, std::span<const double> thresholds,
                                                    double dt, double outside_tolerance);
+/// The same from the Eq.8 CoP's signed distance to the sole at every sample (positive inside, NaN
+/// where the CoP is unknown or the foot has no sole), when the caller has them at hand.
+std::vector<ThresholdSweepRow> SweepForceThresholdOfDistances(std::span<const double> fz, const SeriesRows& cop_eq8,
+                                                              std::span<const double> sole_signed_distance,
+                                                              std::span<const double> thresholds, double dt,
+                                                              double outside_tolerance);
 
 }  // namespace zmpkit
 
