@@ -21,10 +21,19 @@ std::string_view ToString(FlagCause cause) {
 std::vector<Flag> FlagJumps(std::string_view series, const SeriesRows& p, double dt, double max_speed_mps) {
   std::vector<Flag> flags;
   const auto n = static_cast<std::size_t>(p.cols());
+  // Most steps are far below the limit: their squared length against a squared limit a little
+  // below the true one settles them without the square root and the division; the few left are
+  // decided by the speed itself, so the flags are what the speed alone would give.
+  // (A limit of 0 or below, or one whose square overflows, settles nothing this way.)
+  const double limit_sq = (max_speed_mps * dt) * (max_speed_mps * dt);
+  const double settled_below = max_speed_mps > 0 && std::isfinite(limit_sq) ? limit_sq * (1.0 - 1e-9) : -1.0;
+  const double* const x = p.row(0).data();
+  const double* const y = p.row(1).data();
   for (std::size_t k = 0; k + 1 < n; ++k) {
-    const auto K = static_cast<Eigen::Index>(k);
-    const double dx = p(0, K + 1) - p(0, K), dy = p(1, K + 1) - p(1, K);
-    const double speed = std::sqrt(dx * dx + dy * dy) / dt;  // hypot's overflow care costs 5x here
+    const double dx = x[k + 1] - x[k], dy = y[k + 1] - y[k];
+    const double step_sq = dx * dx + dy * dy;
+    if (step_sq <= settled_below) continue;  // false for NaN and ∞: the speed decides those
+    const double speed = std::sqrt(step_sq) / dt;  // hypot's overflow care costs 5x here
     if (!(speed > max_speed_mps)) continue;  // NaN steps are masked samples, not jumps
     // Both ends of a jump are suspect: the spike's sample and the one it leaves from.
     if (!flags.empty() && flags.back().samples.end >= k) {
