@@ -15,6 +15,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Lanes set in `mask` among the first `count`.
 ZMPKIT_LANES_INLINE std::size_t CountLanes(const Mask4& mask, std::size_t count) {
+  if (count == 4) return static_cast<std::size_t>(-(mask[0] + mask[1] + mask[2] + mask[3]));  // each lane 0 or -1
   std::size_t set = 0;
   for (std::size_t l = 0; l < count; ++l) set += mask[l] != 0 ? 1 : 0;
   return set;

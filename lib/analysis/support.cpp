@@ -5,6 +5,8 @@
 #include <iterator>
 #include <limits>
 #include <span>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/polygon_lanes.h"
@@ -135,19 +137,32 @@ void FlagSpikes(ZmpAnalysis& a) {
     a.sweep.push_back(SweepForceThresholdOfDistances(foot.fz, foot.cop.eq8_unmasked.p, eq8_margin,
                                                      a.options.sweep_thresholds_N, a.dt, spikes.max_outside_sole_m));
   }
-  auto support = [&a](std::size_t k) -> const Polygon2& { return a.support_W[k]; };
-  for (const char* name : {"zmp_actual", "zmp_actual_unmasked", "zmp_eq4_raw", "zmp_eq4", "zmp_full"}) {
+  // The series flagged against the support polygon; those without a margin series get their
+  // distances here, together (MarginsOf), those with one read it.
+  const char* const flagged[] = {"zmp_actual", "zmp_actual_unmasked", "zmp_eq4_raw", "zmp_eq4", "zmp_full"};
+  std::vector<std::pair<std::string, std::vector<double>>> distances;
+  if (!a.feet.empty()) {
+    std::vector<const SeriesRows*> unmeasured;
+    for (const char* name : flagged) {
+      const ZmpSeries* series = a.FindZmp(name);
+      const bool has_margin =
+          std::any_of(a.margins.begin(), a.margins.end(), [&](const auto& m) { return m.first == name; });
+      if (series == nullptr || has_margin) continue;
+      distances.emplace_back(name, std::vector<double>(a.support_W.size()));
+      unmeasured.push_back(&series->p);
+    }
+    std::vector<double*> out;
+    for (auto& [name, d] : distances) out.push_back(d.data());
+    MarginsOf(a.support_W, unmeasured, out);
+  }
+  for (const char* name : flagged) {
     const ZmpSeries* series = a.FindZmp(name);
     if (series == nullptr) continue;
     append(FlagJumps(name, series->p, a.dt, spikes.max_speed_mps));
     if (a.feet.empty()) continue;
-    // A series with a margin has its distance to the support polygon at every sample already.
-    const auto margin =
-        std::find_if(a.margins.begin(), a.margins.end(), [&](const auto& m) { return m.first == name; });
-    if (margin != a.margins.end()) {
-      append(FlagOutsideDistance(name, FlagCause::kOutsideSupport, margin->second, 0.0));
-    } else {
-      append(FlagOutside(name, FlagCause::kOutsideSupport, series->p, support, 0.0));
+    for (const auto* list : {&a.margins, &distances}) {
+      const auto d = std::find_if(list->begin(), list->end(), [&](const auto& m) { return m.first == name; });
+      if (d != list->end()) append(FlagOutsideDistance(name, FlagCause::kOutsideSupport, d->second, 0.0));
     }
   }
 }

@@ -46,12 +46,20 @@ ZMPKIT_LANES_INLINE void LoadLanes(Double4& v, const double* p, std::size_t coun
 
 /// Every `stride`-th value from p on (one component of a sample-major matrix), as LoadLanes.
 ZMPKIT_LANES_INLINE void LoadStridedLanes(Double4& v, const double* p, std::size_t stride, std::size_t count) {
+  if (count == 4) {
+    v = Double4{p[0], p[stride], p[2 * stride], p[3 * stride]};
+    return;
+  }
   for (std::size_t l = 0; l < 4; ++l) v[l] = l < count ? p[l * stride] : std::numeric_limits<double>::quiet_NaN();
 }
 
 /// p[0 .. count) = the first `count` lanes of v.
 ZMPKIT_LANES_INLINE void StoreLanes(const Double4& v, double* p, std::size_t count) {
-  std::memcpy(p, &v, count * sizeof(double));
+  if (count == 4) {
+    std::memcpy(p, &v, sizeof v);  // one vector store (a copy of variable length is a call)
+    return;
+  }
+  for (std::size_t l = 0; l < count; ++l) p[l] = v[l];
 }
 
 /// finite = the lanes of v that hold a finite value (x − x is NaN for NaN and ±∞).
