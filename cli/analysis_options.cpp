@@ -48,6 +48,9 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisCommandLine& c) {
   cmd->add_flag("--no-mass-compensation", c.no_mass_compensation, "Do not add back the mass below the foot sensors");
   cmd->add_option("--sweep", o.sweep_thresholds_N, "Force thresholds of the sensitivity sweep [N]")->delimiter(',');
   cmd->add_option("--max-lag", o.max_lag_s, "Cross-correlation lag range [s]")->capture_default_str();
+  cmd->add_option("--max-logged-link-rms", o.max_logged_link_rms_m,
+                  "Largest RMS distance of a logged link origin from the model's kinematics that passes its check [m]")
+      ->capture_default_str();
 }
 
 std::optional<AnalyzedTrial> ImportAndAnalyzeTrial(const AnalysisCommandLine& line, std::string_view verb,

@@ -16,6 +16,7 @@ target_sources(zmpkit_core PRIVATE
   kinematics_lanes.cpp
   motion.cpp
   reference_zmp.cpp
+  logged_links.cpp
   actual_zmp.cpp
   # flags, support, comparisons: the steps of Analyze
   spikes.cpp

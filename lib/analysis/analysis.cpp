@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "analysis/comparisons.h"
 #include "analysis/support.h"
@@ -48,6 +47,20 @@ const Channel& WrenchChannel(const Channel& logged, const std::vector<SecondOrde
   return smoothed;
 }
 
+// A sanity check per logged link origin, after the sensors' (which keep their places: the force
+// balance first): a model and a log that disagree put the logged origin away from the kinematics'.
+void AddLoggedLinkChecks(ZmpAnalysis& a) {
+  const double tolerance = a.options.max_logged_link_rms_m;
+  for (const LoggedLinkCheck& check : a.logged_links.checks) {
+    a.sanity.push_back(
+        {"logged_link_position:" + check.link, check.compared > 0 && check.rms_m <= tolerance, check.rms_m,
+         fmt::format("RMS distance [m] of the logged origin of {} from the model's kinematics over {} samples ({} "
+                     "skipped; largest {:.3g} m); expected ≤ {} m (more: a link length, a joint's offset or sign, or "
+                     "the base pose differs between the model and the log)",
+                     check.link, check.compared, check.skipped, check.max_m, tolerance)});
+  }
+}
+
 }  // namespace
 
 std::string CheckAnalysisOptions(const AnalysisOptions& options, double dt) {
@@ -80,6 +93,9 @@ std::string CheckAnalysisOptions(const AnalysisOptions& options, double dt) {
   if (!(options.max_lag_s >= 0.0 && std::isfinite(options.max_lag_s))) {
     return fmt::format("a lag range of {} s is not zero or positive", options.max_lag_s);
   }
+  if (!(options.max_logged_link_rms_m >= 0.0 && std::isfinite(options.max_logged_link_rms_m))) {
+    return fmt::format("a logged link tolerance of {} m is not zero or positive", options.max_logged_link_rms_m);
+  }
   return {};
 }
 
@@ -94,6 +110,12 @@ std::vector<NamedZmp> ZmpAnalysis::ZmpSeriesIndex() const {
       {"zmp_eq6", "cart-table pseudo ZMP (Eq.6), smoothed", &reference.eq6},
       {"zmp_eq6_raw", "cart-table pseudo ZMP (Eq.6), raw", &reference.eq6_raw},
   };
+  // Only when every massive link's position is logged: the outputs of other trials stay as they were.
+  if (logged_links.has_eq4) {
+    index.push_back({"zmp_eq4_logged", "Eq.4 from the logged link origins, smoothed", &logged_links.eq4});
+    index.push_back({"zmp_eq4_logged_raw", "Eq.4 from the logged link origins, raw finite differences",
+                     &logged_links.eq4_raw});
+  }
   if (!feet.empty()) {
     index.push_back({"zmp_actual", "actual ZMP of the feet in contact, exact CoPs", &actual.exact});
     index.push_back({"zmp_actual_eq8", "actual ZMP of the feet in contact, Eq.8 CoPs", &actual.eq8});
@@ -152,18 +174,9 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
   reference_options.h_ref_m = options.h_ref_m;
   reference_options.min_vertical_force_ratio = options.min_vertical_force_ratio;
   a.reference = ComputeReferenceZmps(a.motion, differentiator, reference_options);
-  // The reference ZMPs come from the model's kinematics over the logged joints and base; logged link
-  // positions are not read (yet): say so rather than leave them unused without a word.
-  std::vector<std::string> logged_links;
-  for (const Channel& channel : trial.channels()) {
-    if (channel.key.role == Role::kLinkPosition) logged_links.push_back(channel.key.qualifier);
-  }
-  if (!logged_links.empty()) {
-    sink.Note(path, 0, 0, fmt::format("the trial's {} link_position channel{} ({}) {} not used: the reference ZMPs "
-                                      "come from the model's kinematics over the joints and base",
-                                      logged_links.size(), logged_links.size() == 1 ? "" : "s",
-                                      fmt::join(logged_links, ", "), logged_links.size() == 1 ? "is" : "are"));
-  }
+  // Logged link positions: each checked against the kinematics, and Eq.4 from them when every
+  // massive link is logged (logged_links.h); a note says which.
+  a.logged_links = AnalyzeLoggedLinks(trial, a.motion, differentiator, reference_options, sink, path);
 
   // The feet: wrench → CoP, contact, events.
   const RobotModel& model = *trial.model();
@@ -235,6 +248,7 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
   ComputeSupport(a);
   FlagSpikes(a);
   CompareAll(a, trial);
+  AddLoggedLinkChecks(a);
   return a;
 }
 

@@ -162,6 +162,22 @@ json SanityJson(const ZmpAnalysis& a) {
   return out;
 }
 
+// The logged link origins against the kinematics, and whether Eq.4 came from them too.
+json LoggedLinksJson(const ZmpAnalysis& a) {
+  const LoggedLinks& logged = a.logged_links;
+  json checks = json::array();
+  for (const LoggedLinkCheck& c : logged.checks) {
+    checks.push_back({{"link", c.link}, {"compared_samples", c.compared}, {"skipped_samples", c.skipped},
+                      {"rms_m", Number(c.rms_m)}, {"max_m", Number(c.max_m)}, {"max_time_s", Number(c.max_time_s)}});
+  }
+  return {{"checks", checks},
+          {"max_rms_m", a.options.max_logged_link_rms_m},
+          {"skipped_channels", logged.skipped_channels},
+          {"unlogged_massive_links", logged.unlogged_massive_links},
+          {"eq4_from_logged_positions", logged.has_eq4},
+          {"com_orientation", "logged origin + R_WL c_L, R_WL from the model's kinematics"}};
+}
+
 // Formats a number for CSV: shortest round trip would be long; 9 significant digits keep
 // positions to well under a micrometre. Undefined values are written "nan".
 std::string Cell(double value) { return std::isfinite(value) ? fmt::format("{:.9g}", value) : "nan"; }
@@ -268,18 +284,22 @@ bool WriteSweepCsv(const ZmpAnalysis& a, const std::filesystem::path& file, Diag
 }  // namespace
 
 std::string MetricsJson(const ZmpAnalysis& a) {
-  const json doc = {{"zmpkit_analysis", 1},
-                    {"trial", a.trial_name},
-                    {"samples", a.t.size()},
-                    {"duration_s", a.t.empty() ? 0.0 : a.t.back() - a.t.front()},
-                    {"settings", SettingsJson(a)},
-                    {"counts", CountsJson(a)},
-                    {"phases", PhasesJson(a)},
-                    {"flags", FlagsJson(a)},
-                    {"margins", MarginsJson(a)},
-                    {"comparisons", ComparisonsJson(a)},
-                    {"sanity", SanityJson(a)},
-                    {"threshold_sweep", SweepJson(a)}};
+  json doc = {{"zmpkit_analysis", 1},
+              {"trial", a.trial_name},
+              {"samples", a.t.size()},
+              {"duration_s", a.t.empty() ? 0.0 : a.t.back() - a.t.front()},
+              {"settings", SettingsJson(a)},
+              {"counts", CountsJson(a)},
+              {"phases", PhasesJson(a)},
+              {"flags", FlagsJson(a)},
+              {"margins", MarginsJson(a)},
+              {"comparisons", ComparisonsJson(a)},
+              {"sanity", SanityJson(a)},
+              {"threshold_sweep", SweepJson(a)}};
+  // Only for trials that log link positions: the others' metrics stay as they were.
+  if (!a.logged_links.checks.empty() || !a.logged_links.skipped_channels.empty()) {
+    doc["logged_links"] = LoggedLinksJson(a);
+  }
   return doc.dump(2);
 }
 

@@ -138,7 +138,13 @@ void CompareAll(ZmpAnalysis& a, const Trial& trial) {
   const std::vector<std::uint8_t> phase_group = ComparedPhaseOf(a.phase);
   const auto compare = [&](const std::string& name_a, const ZmpSeries& series_a, const std::string& name_b,
                            const ZmpSeries& series_b) { Compare(a, phase_group, name_a, series_a, name_b, series_b); };
-  const char* const references[] = {"zmp_eq4", "zmp_eq4_raw", "zmp_full", "zmp_full_raw", "zmp_eq5", "zmp_eq6"};
+  std::vector<const char*> references = {"zmp_eq4", "zmp_eq4_raw", "zmp_full", "zmp_full_raw", "zmp_eq5", "zmp_eq6"};
+  // Eq.4 from logged link origins, when there is one (logged_links.h): first against the kinematics'.
+  if (a.logged_links.has_eq4) {
+    compare("zmp_eq4_logged", a.logged_links.eq4, "zmp_eq4", a.reference.eq4);
+    compare("zmp_eq4_logged_raw", a.logged_links.eq4_raw, "zmp_eq4_raw", a.reference.eq4_raw);
+    references.insert(references.end(), {"zmp_eq4_logged", "zmp_eq4_logged_raw"});
+  }
   std::vector<std::string> actuals;
   if (!a.feet.empty()) actuals = {"zmp_actual", "zmp_actual_eq8"};
   for (const std::string& actual : actuals) {

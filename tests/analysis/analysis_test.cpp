@@ -292,24 +292,39 @@ TEST(AnalysisTest, AModelWithoutJointsIsTheBaseAlone) {
   EXPECT_GT(largest_spin_shift, 1e-5);
 }
 
-// Logged link positions are not what the reference ZMPs come from (the kinematics are): the analysis
-// says it leaves them unused, naming them, instead of dropping them without a word.
-TEST(AnalysisTest, UnusedLinkPositionsAreNamedInANote) {
+// A logged link position is checked against the model's kinematics; with only some massive links
+// logged, Eq.4 comes from the kinematics alone, and a note names the links that lack a position.
+TEST(AnalysisTest, LoggedLinkPositionsAreCheckedAndTheUnloggedMassiveLinksNamed) {
   const StandingTrial standing = MakeStandingTrial(50, 0.01);
   TrialBuilder builder("standing");
   builder.SetTime(standing.trial.time()).SetSettings(standing.trial.settings()).SetModel(standing.trial.model());
   for (const Channel& c : standing.trial.channels()) builder.AddChannel(c);
+  // The base link's origin logged at the world's origin, 0.7 m below where the base stands.
   builder.AddChannel(MakeChannel(Role::kLinkPosition, "WAIST", {"x", "y", "z"}, Eigen::MatrixXd::Zero(3, 50)));
   CollectingSink sink;
   std::optional<Trial> trial = builder.Build(sink);
   ASSERT_TRUE(trial.has_value());
-  ASSERT_TRUE(Analyze(*trial, AnalysisOptions{}, sink, "standing").has_value());
+  std::optional<ZmpAnalysis> a = Analyze(*trial, AnalysisOptions{}, sink, "standing");
+  ASSERT_TRUE(a.has_value());
   bool named = false;
   for (const Diagnostic& d : sink.diagnostics()) {
-    named = named || (d.severity == Severity::kNote && d.message.find("link_position") != std::string::npos &&
-                      d.message.find("WAIST") != std::string::npos);
+    named = named || (d.severity == Severity::kNote && d.message.find("(WAIST)") != std::string::npos &&
+                      d.message.find("12 of the model's 13 massive links") != std::string::npos &&
+                      d.message.find("LLEG_HIP_Y") != std::string::npos &&
+                      d.message.find("kinematics alone") != std::string::npos);
   }
   EXPECT_TRUE(named);
+  EXPECT_FALSE(a->logged_links.has_eq4);
+  EXPECT_EQ(a->FindZmp("zmp_eq4_logged"), nullptr);
+  ASSERT_EQ(a->logged_links.checks.size(), 1u);
+  const LoggedLinkCheck& check = a->logged_links.checks[0];
+  const double height = DefaultBasePose(*standing.trial.model()).p.norm();
+  EXPECT_EQ(check.compared, 50u);
+  EXPECT_NEAR(check.rms_m, height, 1e-12);
+  EXPECT_NEAR(check.max_m, height, 1e-12);
+  ASSERT_FALSE(a->sanity.empty());
+  EXPECT_EQ(a->sanity.back().name, "logged_link_position:WAIST");
+  EXPECT_FALSE(a->sanity.back().passed);
 }
 
 }  // namespace

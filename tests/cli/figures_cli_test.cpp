@@ -88,7 +88,7 @@ TEST(FiguresCli, AFolderWhereAFigureShouldBeStopsWithAnOutputError) {
   EXPECT_EQ(run.exit_code, 4) << run.err;
   EXPECT_TRUE(Contains(run.err, blocked.string() + ": error: cannot write pdf figure")) << run.err;
   // One error, not one per file: it stops at the first file it cannot write. The rest is notes (the
-  // sample trial's link positions, which the analysis names as unused).
+  // sample trial's logged link positions, checked, and the massive links it does not log).
   std::size_t errors = 0;
   for (const std::string& line : Lines(run.err)) {
     if (Contains(line, ": error: ")) {

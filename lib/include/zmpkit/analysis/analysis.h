@@ -13,6 +13,7 @@
 #include "zmpkit/analysis/actual_zmp.h"
 #include "zmpkit/analysis/contact.h"
 #include "zmpkit/analysis/differentiation.h"
+#include "zmpkit/analysis/logged_links.h"
 #include "zmpkit/analysis/metrics.h"
 #include "zmpkit/analysis/motion.h"
 #include "zmpkit/analysis/phases.h"
@@ -46,6 +47,10 @@ struct AnalysisOptions {
   std::vector<double> sweep_thresholds_N{2, 5, 10, 15, 20, 30, 40, 50, 75, 100};
   /// The lag search range for cross-correlation [s].
   double max_lag_s{0.3};
+  /// A logged link origin passes its sanity check when its RMS distance from the model's kinematics
+  /// is at most this [m]: more is a model and a log that disagree (a link length, a joint's offset
+  /// or sign, the base pose), far above what encoder rounding gives (docs/analysis.md).
+  double max_logged_link_rms_m{0.01};
 };
 
 /// "" or the first setting that is wrong, with its value and what is allowed.
@@ -93,6 +98,9 @@ struct ZmpAnalysis {
   int savitzky_golay_window_samples{0};
   TrialMotion motion;
   ReferenceZmps reference;
+  /// The trial's logged link positions against the kinematics, and Eq.4 from them when every
+  /// massive link is logged (empty when the trial logs none).
+  LoggedLinks logged_links;
   std::vector<FootAnalysis> feet;  ///< left first
   NetZmp actual;
   std::vector<Phase> phase;        ///< per sample (flight when the feet are unknown)
