@@ -21,6 +21,21 @@ ZMPKIT_LANES_INLINE std::size_t CountLanes(const Mask4& mask, std::size_t count)
   return set;
 }
 
+// Stores a point (x, y) of four samples where `defined` is set and both coordinates are finite, NaN
+// elsewhere; returns how many of the first `count` lanes it stored.
+ZMPKIT_LANES_INLINE std::size_t StorePoint(const Mask4& where, const Double4& x, const Double4& y, double* row_x,
+                                           double* row_y, std::size_t count) {
+  const Double4 nan = {kNaN, kNaN, kNaN, kNaN};
+  Mask4 defined = where, finite;
+  FiniteLanes(finite, x);
+  defined &= finite;
+  FiniteLanes(finite, y);
+  defined &= finite;
+  StoreLanes(defined ? x : nan, row_x, count);
+  StoreLanes(defined ? y : nan, row_y, count);
+  return CountLanes(defined, count);
+}
+
 // The rows one foot's CoP reads and writes: each a series over the trial (sample k at [k]), but
 // the logged wrench, which is sample-major (component i of sample k at [3k + i]).
 struct FootCopRows {
@@ -94,27 +109,13 @@ ZMPKIT_VECTOR_CLONES std::array<std::size_t, 2> FootCopLanes(const FootCopRows& 
     const Double4 d = p[2] - plane;
     const Double4 x = p[0] + (-M_W[1] - d * F_W[0]) / F_W[2];
     const Double4 y = p[1] + (M_W[0] - d * F_W[1]) / F_W[2];
-    Mask4 exact = pressed;
-    FiniteLanes(finite, x);
-    exact &= finite;
-    FiniteLanes(finite, y);
-    exact &= finite;
-    StoreLanes(exact ? x : nan, rows.exact[0] + k, count);
-    StoreLanes(exact ? y : nan, rows.exact[1] + k, count);
-    defined[0] += CountLanes(exact, count);
+    defined[0] += StorePoint(pressed, x, y, rows.exact[0] + k, rows.exact[1] + k, count);
     // Eq.8 in the sensor frame (Eq8Cop), placed in world by the sensor's pose: p_WS + R_WS (x, y, 0).
     const Double4 local_x = -M[1] / F[2];
     const Double4 local_y = M[0] / F[2];
     const Double4 eq8_x = p[0] + ((R[0] * local_x + R[1] * local_y) + R[2] * zero);
     const Double4 eq8_y = p[1] + ((R[3] * local_x + R[4] * local_y) + R[5] * zero);
-    Mask4 eq8 = pressed;
-    FiniteLanes(finite, eq8_x);
-    eq8 &= finite;
-    FiniteLanes(finite, eq8_y);
-    eq8 &= finite;
-    StoreLanes(eq8 ? eq8_x : nan, rows.eq8[0] + k, count);
-    StoreLanes(eq8 ? eq8_y : nan, rows.eq8[1] + k, count);
-    defined[1] += CountLanes(eq8, count);
+    defined[1] += StorePoint(pressed, eq8_x, eq8_y, rows.eq8[0] + k, rows.eq8[1] + k, count);
   }
   return defined;
 }
@@ -185,35 +186,16 @@ ZMPKIT_VECTOR_CLONES std::array<std::size_t, 3> NetZmpLanes(std::span<const NetF
     }
     // Every foot known and the feet together pressing: the unmasked net ZMP.
     const Double4 unmasked_x = all_x / fz_all, unmasked_y = all_y / fz_all;
-    Mask4 unmasked = all_known & (fz_all > zero);
-    FiniteLanes(finite, unmasked_x);
-    unmasked &= finite;
-    FiniteLanes(finite, unmasked_y);
-    unmasked &= finite;
-    StoreLanes(unmasked ? unmasked_x : nan, out.exact_unmasked[0] + k, count);
-    StoreLanes(unmasked ? unmasked_y : nan, out.exact_unmasked[1] + k, count);
-    defined[2] += CountLanes(unmasked, count);
+    const Mask4 pressing_together = all_known & (fz_all > zero);
+    defined[2] += StorePoint(pressing_together, unmasked_x, unmasked_y, out.exact_unmasked[0] + k,
+                             out.exact_unmasked[1] + k, count);
     // The feet in contact, each known, pressing together: the net ZMP (NaN in flight).
     const Mask4 standing = contact_known & (feet_in_contact > zero) & (fz > zero);
     StoreLanes(standing ? fz : nan, out.fz_total + k, count);
     const Double4 x = exact_x / fz, y = exact_y / fz;
-    Mask4 exact = standing;
-    FiniteLanes(finite, x);
-    exact &= finite;
-    FiniteLanes(finite, y);
-    exact &= finite;
-    StoreLanes(exact ? x : nan, out.exact[0] + k, count);
-    StoreLanes(exact ? y : nan, out.exact[1] + k, count);
-    defined[0] += CountLanes(exact, count);
+    defined[0] += StorePoint(standing, x, y, out.exact[0] + k, out.exact[1] + k, count);
     const Double4 e_x = eq8_x / fz, e_y = eq8_y / fz;
-    Mask4 eq8 = standing;
-    FiniteLanes(finite, e_x);
-    eq8 &= finite;
-    FiniteLanes(finite, e_y);
-    eq8 &= finite;
-    StoreLanes(eq8 ? e_x : nan, out.eq8[0] + k, count);
-    StoreLanes(eq8 ? e_y : nan, out.eq8[1] + k, count);
-    defined[1] += CountLanes(eq8, count);
+    defined[1] += StorePoint(standing, e_x, e_y, out.eq8[0] + k, out.eq8[1] + k, count);
   }
   return defined;
 }

@@ -159,11 +159,7 @@ TEST_P(GroundTruthTest, SmoothingKeepsTheReferenceZmpOnTheTruth) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SampleTrials, GroundTruthTest, ::testing::Values("walk4-open", "walk4-stabilized", "sway"),
-                         [](const ::testing::TestParamInfo<std::string>& param) {
-                           std::string name = param.param;
-                           for (char& c : name) c = c == '-' ? '_' : c;
-                           return name;
-                         });
+                         ::zmpkit::testing::TestNameOf);
 
 }  // namespace
 }  // namespace zmpkit

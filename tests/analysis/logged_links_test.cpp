@@ -359,11 +359,7 @@ TEST_P(SampleTrialLinksTest, TheLoggedAnklesAreWhereTheKinematicsPutThem) {
 
 INSTANTIATE_TEST_SUITE_P(SampleTrials, SampleTrialLinksTest,
                          ::testing::Values("walk4-open", "walk4-stabilized", "walk8-push", "sway"),
-                         [](const ::testing::TestParamInfo<std::string>& param) {
-                           std::string name = param.param;
-                           for (char& c : name) c = c == '-' ? '_' : c;
-                           return name;
-                         });
+                         ::zmpkit::testing::TestNameOf);
 
 }  // namespace
 }  // namespace zmpkit

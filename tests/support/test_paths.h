@@ -18,6 +18,14 @@ std::filesystem::path SharedData(const std::string& relative);
 /// The built zmpkit executable.
 std::filesystem::path CliPath();
 
+/// A sample trial's name as a test name (GoogleTest's names take no '-'): for the name generator
+/// of a suite instantiated over sample trials.
+inline std::string TestNameOf(const ::testing::TestParamInfo<std::string>& param) {
+  std::string name = param.param;
+  for (char& c : name) c = c == '-' ? '_' : c;
+  return name;
+}
+
 }  // namespace zmpkit::testing
 
 /// Skips the current test, with a message, when ../shared/data/<relative> is absent.
