@@ -26,11 +26,9 @@ ZMPKIT_LANES_INLINE std::size_t CountLanes(const Mask4& mask, std::size_t count)
 ZMPKIT_LANES_INLINE std::size_t StorePoint(const Mask4& where, const Double4& x, const Double4& y, double* row_x,
                                            double* row_y, std::size_t count) {
   const Double4 nan = {kNaN, kNaN, kNaN, kNaN};
-  Mask4 defined = where, finite;
-  FiniteLanes(finite, x);
-  defined &= finite;
-  FiniteLanes(finite, y);
-  defined &= finite;
+  Mask4 defined = where;
+  AndFinite(defined, x);
+  AndFinite(defined, y);
   StoreLanes(defined ? x : nan, row_x, count);
   StoreLanes(defined ? y : nan, row_y, count);
   return CountLanes(defined, count);
@@ -71,17 +69,14 @@ ZMPKIT_VECTOR_CLONES std::array<std::size_t, 2> FootCopLanes(const FootCopRows& 
   for (std::size_t k = 0; k < n; k += 4) {
     const std::size_t count = std::min<std::size_t>(4, n - k);
     Double4 F[3], M[3], p[3], R[9];
-    Mask4 valid = {-1, -1, -1, -1}, finite;
+    Mask4 valid = {-1, -1, -1, -1};
     for (std::size_t i = 0; i < 3; ++i) {
       LoadStridedLanes(F[i], rows.F_S + 3 * k + i, 3, count);
       LoadStridedLanes(M[i], rows.M_S + 3 * k + i, 3, count);
       LoadLanes(p[i], rows.p_WS[i] + k, count);
-      FiniteLanes(finite, F[i]);
-      valid &= finite;
-      FiniteLanes(finite, M[i]);
-      valid &= finite;
-      FiniteLanes(finite, p[i]);
-      valid &= finite;
+      AndFinite(valid, F[i]);
+      AndFinite(valid, M[i]);
+      AndFinite(valid, p[i]);
     }
     for (std::size_t i = 0; i < 9; ++i) LoadLanes(R[i], rows.R_WS[i] + k, count);
     if (compensate) {
@@ -150,7 +145,7 @@ ZMPKIT_VECTOR_CLONES std::array<std::size_t, 3> NetZmpLanes(std::span<const NetF
     const std::size_t count = std::min<std::size_t>(4, n - k);
     Double4 exact_x = zero, exact_y = zero, eq8_x = zero, eq8_y = zero, all_x = zero, all_y = zero;
     Double4 fz = zero, fz_all = zero, feet_in_contact = zero;
-    Mask4 all_known = {-1, -1, -1, -1}, contact_known = {-1, -1, -1, -1}, finite;
+    Mask4 all_known = {-1, -1, -1, -1}, contact_known = {-1, -1, -1, -1};
     for (const NetFootRows& foot : feet) {
       Double4 F[3], M[3], p[3], e[2];
       Mask4 known = {-1, -1, -1, -1};
@@ -158,12 +153,9 @@ ZMPKIT_VECTOR_CLONES std::array<std::size_t, 3> NetZmpLanes(std::span<const NetF
         LoadLanes(F[i], foot.F_W[i] + k, count);
         LoadLanes(M[i], foot.M_W[i] + k, count);
         LoadLanes(p[i], foot.p_WS[i] + k, count);
-        FiniteLanes(finite, F[i]);
-        known &= finite;
-        FiniteLanes(finite, M[i]);
-        known &= finite;
-        FiniteLanes(finite, p[i]);
-        known &= finite;
+        AndFinite(known, F[i]);
+        AndFinite(known, M[i]);
+        AndFinite(known, p[i]);
       }
       for (std::size_t i = 0; i < 2; ++i) LoadLanes(e[i], foot.eq8[i] + k, count);
       Mask4 in = {0, 0, 0, 0};

@@ -26,7 +26,7 @@ ZMPKIT_LANES_INLINE void SignedDistanceLanes(const Polygon2& polygon, const Doub
   const Double4 zero = {0.0, 0.0, 0.0, 0.0}, one = {1.0, 1.0, 1.0, 1.0};
   constexpr double kInf = std::numeric_limits<double>::infinity();
   Double4 distance_sq = {kInf, kInf, kInf, kInf};
-  Mask4 any_left = {0, 0, 0, 0}, any_right = {0, 0, 0, 0}, finite = {-1, -1, -1, -1}, side_finite;
+  Mask4 any_left = {0, 0, 0, 0}, any_right = {0, 0, 0, 0}, finite = {-1, -1, -1, -1};
   const Eigen::Vector2d* a = &polygon.back();
   for (const Eigen::Vector2d& b : polygon) {
     const double ex = b.x() - a->x(), ey = b.y() - a->y();
@@ -34,8 +34,7 @@ ZMPKIT_LANES_INLINE void SignedDistanceLanes(const Polygon2& polygon, const Doub
     const Double4 px = x - Double4{a->x(), a->x(), a->x(), a->x()};
     const Double4 py = y - Double4{a->y(), a->y(), a->y(), a->y()};
     const Double4 side = Ex * py - Ey * px;
-    FiniteLanes(side_finite, side);
-    finite &= side_finite;
+    AndFinite(finite, side);
     any_left |= side > zero;
     any_right |= side < zero;
     // The closest point of the segment, as SurveyEdges finds it (polygon.cpp).

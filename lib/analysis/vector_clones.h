@@ -62,7 +62,10 @@ ZMPKIT_LANES_INLINE void StoreLanes(const Double4& v, double* p, std::size_t cou
   for (std::size_t l = 0; l < count; ++l) p[l] = v[l];
 }
 
-/// finite = the lanes of v that hold a finite value (x − x is NaN for NaN and ±∞).
-ZMPKIT_LANES_INLINE void FiniteLanes(Mask4& finite, const Double4& v) { finite = (v - v) == Double4{0.0, 0.0, 0.0, 0.0}; }
+/// known &= the lanes of v that hold a finite value (x − x is NaN for NaN and ±∞): what stays known
+/// once v takes part.
+ZMPKIT_LANES_INLINE void AndFinite(Mask4& known, const Double4& v) {
+  known &= (v - v) == Double4{0.0, 0.0, 0.0, 0.0};
+}
 
 }  // namespace zmpkit
