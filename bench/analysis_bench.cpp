@@ -13,6 +13,7 @@
 #include <benchmark/benchmark.h>
 
 #include "zmpkit/analysis/analysis.h"
+#include "zmpkit/analysis/motion.h"
 #include "zmpkit/model/kinematics.h"
 #include "zmpkit/model/loader.h"
 
@@ -101,7 +102,41 @@ void BenchAnalyze(benchmark::State& state, const std::filesystem::path& path) {
       benchmark::Counter(static_cast<double>(state.iterations() * trial->size()), benchmark::Counter::kIsRate);
 }
 
+// The first stage of the analysis alone (the joints' and base's rates, the kinematics over the log,
+// the momenta, the feet's poses), to read its share of BenchAnalyze in the same run.
+void BenchTrialMotion(benchmark::State& state, const std::filesystem::path& path) {
+  zmpkit::CollectingSink sink;
+  std::optional<zmpkit::RobotModel> model = zmpkit::LoadRobotModel(path, {}, sink);
+  if (!model) {
+    state.SkipWithError(("cannot load " + path.string() + " (a fresh clone has no ../shared)").c_str());
+    return;
+  }
+  const auto shared = std::make_shared<const zmpkit::RobotModel>(std::move(*model));
+  const std::optional<zmpkit::Trial> trial = MakeTrial(shared, 60.0, 1000.0);
+  if (!trial) {
+    state.SkipWithError("cannot build the trial");
+    return;
+  }
+  const zmpkit::AnalysisOptions options;
+  const zmpkit::Differentiator differentiator(options.derivatives, trial->time().t[1] - trial->time().t[0]);
+  for (auto _ : state) {
+    std::optional<zmpkit::TrialMotion> motion = zmpkit::ComputeTrialMotion(*trial, differentiator, sink, "bench");
+    if (!motion) {
+      state.SkipWithError("the motion failed");
+      return;
+    }
+    benchmark::DoNotOptimize(motion->p_WCom.data());
+  }
+  state.counters["samples"] = static_cast<double>(trial->size());
+}
+
 }  // namespace
+
+BENCHMARK_CAPTURE(BenchTrialMotion, SampleRobot29Dof_60s_1kHz,
+                  std::filesystem::path(ZMPKIT_SHARED_DATA_DIR) / "openhrp3-samplerobot/sample1.wrl")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 BENCHMARK_CAPTURE(BenchAnalyze, SampleRobot29Dof_60s_1kHz,
                   std::filesystem::path(ZMPKIT_SHARED_DATA_DIR) / "openhrp3-samplerobot/sample1.wrl")

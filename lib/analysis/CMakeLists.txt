@@ -32,7 +32,7 @@ target_link_libraries(zmpkit_core PRIVATE nlohmann_json::nlohmann_json)
 # same to the bit.
 set_source_files_properties(butterworth.cpp savitzky_golay.cpp filters.cpp metrics.cpp sincos.cpp kinematics_lanes.cpp motion.cpp reference_zmp.cpp
   actual_zmp.cpp polygon.cpp support.cpp spikes.cpp comparisons.cpp
-  TARGET_DIRECTORY zmpkit_core PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>")
+  TARGET_DIRECTORY zmpkit_core PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic;-ffp-contract=off>")
 # The four-sample kinematics (kinematics_lanes.cpp) is loops of 3 and 9 over lane vectors: -O2 keeps
 # them as loops, with the vectors on the stack; -O3 unrolls them whole and keeps them in registers.
 # The same operations in the same order, so the same results.

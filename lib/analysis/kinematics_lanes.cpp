@@ -107,15 +107,16 @@ ZMPKIT_LANES_INLINE void AddSpin(const Step& step, const Double4* R, const Doubl
 }
 
 // A frame attached to a link, from the link's pose in the work area: its p (3 rows) and R (9) to `out`.
-ZMPKIT_LANES_INLINE void StoreAttached(const lanes_detail::Attached& a, const double* work, double* out) {
+ZMPKIT_LANES_INLINE void StoreAttached(const lanes_detail::Attached& a, const double* work, LaneRowsOut out,
+                                       std::size_t first_row) {
   const double* link = work + static_cast<std::size_t>(a.link) * kLinkRows * kL;
   Double4 R[9], p[3], R_WA[9], p_WA[3];
   for (int i = 0; i < 9; ++i) Load(R[i], link + i * kL);
   for (int i = 0; i < 3; ++i) Load(p[i], link + (9 + i) * kL);
   PlusTimesConstant(p, R, a.p, p_WA);
   TimesConstant(R, a.R, R_WA);
-  for (int i = 0; i < 3; ++i) Store(out + i * kL, p_WA[i]);
-  for (int i = 0; i < 9; ++i) Store(out + (3 + i) * kL, R_WA[i]);
+  for (int i = 0; i < 3; ++i) Store(out.row(first_row + static_cast<std::size_t>(i)), p_WA[i]);
+  for (int i = 0; i < 9; ++i) Store(out.row(first_row + 3 + static_cast<std::size_t>(i)), R_WA[i]);
 }
 
 // The link's frame from its joint's: X_WL = X_WJ X_JL.
@@ -155,12 +156,15 @@ ZMPKIT_LANES_INLINE void LoadRows(Double4* v, const double* link, std::size_t fi
 ZMPKIT_LANES_INLINE void StoreRows(double* link, std::size_t first, const Double4* v, int count) {
   for (int k = 0; k < count; ++k) Store(link + (first + static_cast<std::size_t>(k)) * kL, v[k]);
 }
+ZMPKIT_LANES_INLINE void StoreRows(LaneRowsOut out, std::size_t first, const Double4* v, int count) {
+  for (int k = 0; k < count; ++k) Store(out.row(first + static_cast<std::size_t>(k)), v[k]);
+}
 
 // Passes over the links, each with fewer vectors alive at once than one pass doing all of it
 // would hold (16 AVX2 registers): the poses (and the whole-body CoM), the velocities, then each of
 // the momenta. Each pass reads what the one before left in the work area.
 ZMPKIT_VECTOR_CLONES void Pass(const Model& model, double* work, LaneRows q, LaneRows cos_q, LaneRows sin_q,
-                               LaneRows rates, LaneRows base, std::size_t nq, double* out) {
+                               LaneRows rates, LaneRows base, std::size_t nq, LaneRowsOut out) {
   const auto row_of = [work](std::size_t link) { return work + link * kLinkRows * kL; };
   Double4 mass_moment[3] = {};  // Σ m p_com
   for (std::size_t i = 0; i < model.steps.size(); ++i) {
@@ -354,10 +358,8 @@ ZMPKIT_VECTOR_CLONES void Pass(const Model& model, double* work, LaneRows q, Lan
   }
   StoreRows(out, KinematicsLanes::orbital_row(1), between, 3);
 
-  double* foot_out = out + KinematicsLanes::foot_row(0) * kL;
-  for (const lanes_detail::Foot& foot : model.feet) {
-    StoreAttached(foot.sensor, work, foot_out);
-    foot_out += 12 * kL;
+  for (std::size_t f = 0; f < model.feet.size(); ++f) {
+    StoreAttached(model.feet[f].sensor, work, out, KinematicsLanes::foot_row(f));
   }
 }
 
@@ -415,7 +417,8 @@ KinematicsLanes::KinematicsLanes(const RobotModel& model, std::vector<int> foot_
   }
 }
 
-void KinematicsLanes::Compute(LaneRows q, LaneRows cos_q, LaneRows sin_q, LaneRows rates, LaneRows base, double* out) {
+void KinematicsLanes::Compute(LaneRows q, LaneRows cos_q, LaneRows sin_q, LaneRows rates, LaneRows base,
+                              LaneRowsOut out) {
   Pass(model_, work_.data(), q, cos_q, sin_q, rates, base, model_.nq, out);
 }
 

@@ -30,6 +30,13 @@ struct LaneRows {
   const double* row(std::size_t r) const { return data + r * stride; }
 };
 
+/// The same, to write.
+struct LaneRowsOut {
+  double* data;
+  std::size_t stride;
+  double* row(std::size_t r) const { return data + r * stride; }
+};
+
 namespace lanes_detail {
 // What the pass needs of the model, packed (see kinematics_lanes.cpp).
 struct Step {
@@ -98,7 +105,7 @@ class KinematicsLanes {
   /// in the next sample's raw orbital momentum). Successive calls are successive samples: the raw
   /// orbital momentum of the first lane pairs it with the last lane of the call before (NaN for
   /// the first call).
-  void Compute(LaneRows q, LaneRows cos_q, LaneRows sin_q, LaneRows rates, LaneRows base, double* out);
+  void Compute(LaneRows q, LaneRows cos_q, LaneRows sin_q, LaneRows rates, LaneRows base, LaneRowsOut out);
 
  private:
   lanes_detail::Model model_;

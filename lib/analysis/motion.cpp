@@ -148,13 +148,13 @@ class MotionRows {
     }
   }
 
-  // Samples K .. K + count - 1 from the first `count` lanes of each output row.
-  void Store(Eigen::Index K, Eigen::Index count, const double* lanes) {
-    constexpr std::size_t kLanes = KinematicsLanes::kLanes;
-    if (count == static_cast<Eigen::Index>(kLanes)) {
-      for (std::size_t r = 0; r < row_.size(); ++r) std::memcpy(row_[r] + K, lanes + r * kLanes, sizeof(double) * kLanes);
-    } else {
-      for (std::size_t r = 0; r < row_.size(); ++r) std::copy_n(lanes + r * kLanes, count, row_[r] + K);
+  // Samples K .. K + count - 1 from the first `count` columns of each row of `block` (one output
+  // row per row): a stretch of each output at a time, rather than four samples of every output
+  // after each call, which would write to all the rows at once.
+  template <typename Block>
+  void Store(Eigen::Index K, Eigen::Index count, const Block& block) {
+    for (std::size_t r = 0; r < row_.size(); ++r) {
+      std::copy_n(block.row(static_cast<Eigen::Index>(r)).data(), count, row_[r] + K);
     }
   }
   // Sample K is unknown: NaN in every output.
@@ -329,14 +329,11 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   }
 
   // Joint positions in model order, and their rates: the smoothed ones in rows 0 .. nq - 1, the raw
-  // ones below, each row a series of n samples and KinematicsLanes::kLanes - 1 spare columns (0), so
-  // that the lanes of the last samples read the rates in place (their spare lanes' outputs are not
-  // stored). The logged positions are one sample per column; the filters want one joint per row:
-  // the positions go into the smoothed rows, where the smoothed rates then replace them.
+  // ones below, each row a series of n samples. The logged positions are one sample per column; the
+  // filters want one joint per row: the positions go into the smoothed rows, where the smoothed
+  // rates then replace them.
   const auto nq = static_cast<Eigen::Index>(model.nq());
-  constexpr Eigen::Index kSpare = KinematicsLanes::kLanes - 1;
-  SeriesRows rates(2 * nq, N + kSpare);
-  rates.rightCols(kSpare).setZero();
+  SeriesRows rates(2 * nq, N);
   if (nq > 0) CopyTransposed(q_channel->series.values(), *q_component, rates);
   std::vector<std::span<double>> smoothed_rates, raw_rates;
   for (Eigen::Index j = 0; j < nq; ++j) {
@@ -369,6 +366,7 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   BlockRows rpy_block = BlockRows::Zero(3, kBlockSamples), sin_rpy = rpy_block, cos_rpy = rpy_block;
   BlockRows p_block = rpy_block, rpy_dot_block = rpy_block, rpy_dot_raw_block = rpy_block;
   BlockRows p_dot_block = rpy_block;
+  BlockRows rate_block = BlockRows::Zero(2 * nq, kBlockSamples);
   if (base->fixed) {
     // The root's own pose (its joint's X_PJ, which KinematicsLanes takes for a root that is not
     // free) and no turning: the rows stay as set here.
@@ -382,7 +380,7 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   for (const FootGeometry& foot : motion.feet) foot_sensors.push_back(foot.sensor_index);
   KinematicsLanes lanes(model, foot_sensors, motion.dt);
   MotionRows outputs(motion, lanes);
-  std::vector<double> lane_out(lanes.output_rows() * KinematicsLanes::kLanes);
+  BlockRows out_block = BlockRows::Zero(static_cast<Eigen::Index>(lanes.output_rows()), kBlockSamples);
   std::vector<unsigned char> known(kBlockSamples);
   const auto rows_at = [](const BlockRows& m, Eigen::Index j) {
     return LaneRows{m.size() > 0 ? m.data() + j : nullptr, static_cast<std::size_t>(kBlockSamples)};
@@ -406,6 +404,10 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
       p_dot_block.leftCols(count) = p_dot.middleCols(first, count);
       BaseRows(sin_rpy, cos_rpy, p_block, rpy_dot_block, rpy_dot_raw_block, p_dot_block, count, base_block);
     }
+    // The block's rates side by side: the lanes below then read 2 nq neighbouring rows of the
+    // block, which stay in cache, rather than 2 nq rows of the trial, which the prefetcher cannot
+    // follow all at once (each a stream of its own).
+    for (Eigen::Index r = 0; r < 2 * nq; ++r) rate_block.row(r).head(count) = rates.row(r).segment(first, count);
     for (Eigen::Index j = 0; j < count; ++j) {
       const Eigen::Index K = first + j;
       bool sample_known = q_block.col(j).allFinite();
@@ -414,11 +416,10 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
     }
     for (Eigen::Index j = 0; j < count; j += KinematicsLanes::kLanes) {
       // (No rows without joints: no pointer into them either.)
-      const LaneRows rates_at{nq > 0 ? rates.data() + first + j : nullptr, static_cast<std::size_t>(rates.cols())};
-      lanes.Compute(rows_at(q_block, j), rows_at(cos_block, j), rows_at(sin_block, j), rates_at,
-                    rows_at(base_block, j), lane_out.data());
-      outputs.Store(first + j, std::min<Eigen::Index>(KinematicsLanes::kLanes, count - j), lane_out.data());
+      lanes.Compute(rows_at(q_block, j), rows_at(cos_block, j), rows_at(sin_block, j), rows_at(rate_block, j),
+                    rows_at(base_block, j), LaneRowsOut{out_block.data() + j, static_cast<std::size_t>(kBlockSamples)});
     }
+    outputs.Store(first, count, out_block);
     for (Eigen::Index j = 0; j < count; ++j) {
       if (known[static_cast<std::size_t>(j)]) {
         motion.valid[static_cast<std::size_t>(first + j)] = 1;

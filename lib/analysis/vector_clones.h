@@ -11,7 +11,7 @@
 #include <limits>
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(ZMPKIT_NO_VECTOR_CLONES)
-#define ZMPKIT_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#define ZMPKIT_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
 #define ZMPKIT_VECTOR_CLONES
 #endif

@@ -161,7 +161,7 @@ void CheckRandomTrees(bool free_root) {
       LaneInputs in(nq);
       std::vector<ScalarSample> expected = RandomSamples(model, free_root, rng, in);
       std::vector<double> out(lanes.output_rows() * kLanes);
-      lanes.Compute(in.Rows(in.q), in.Rows(in.cos_q), in.Rows(in.sin_q), in.Rows(in.rates), in.Rows(in.base), out.data());
+      lanes.Compute(in.Rows(in.q), in.Rows(in.cos_q), in.Rows(in.sin_q), in.Rows(in.rates), in.Rows(in.base), {out.data(), kLanes});
       SCOPED_TRACE(::testing::Message() << "trial " << trial << " call " << call << (free_root ? " (free root)" : " (fixed root)"));
       for (std::size_t l = 0; l < kLanes; ++l) {
         const KinematicsData& data = expected[l].data;
@@ -213,7 +213,7 @@ TEST(KinematicsLanes, AnUnknownAngleStaysInItsLane) {
   const double nan = std::nan("");
   for (std::size_t i = 0; i < nq; ++i) in.q[i * kLanes + 2] = in.cos_q[i * kLanes + 2] = in.sin_q[i * kLanes + 2] = nan;
   std::vector<double> out(lanes.output_rows() * kLanes);
-  lanes.Compute(in.Rows(in.q), in.Rows(in.cos_q), in.Rows(in.sin_q), in.Rows(in.rates), in.Rows(in.base), out.data());
+  lanes.Compute(in.Rows(in.q), in.Rows(in.cos_q), in.Rows(in.sin_q), in.Rows(in.rates), in.Rows(in.base), {out.data(), kLanes});
   const double* com = out.data() + lanes.com_row() * kLanes;
   for (std::size_t l = 0; l < kLanes; ++l) {
     EXPECT_EQ(std::isnan(com[l]), l == 2) << "lane " << l;
