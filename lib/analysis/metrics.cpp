@@ -1,6 +1,7 @@
 #include "zmpkit/analysis/metrics.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -19,67 +20,108 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// correlates well with anything.
 constexpr std::size_t kMinLagPairs = 10;
 
-/// Running error statistics. Welford's update keeps the standard deviation accurate when the
-/// bias is much larger than the spread (an offset between two ZMPs of a few centimetres).
-class ErrorAccumulator {
- public:
+/// Running error statistics of one set of samples: Welford's update keeps the standard deviation
+/// accurate when the bias is much larger than the spread (an offset between two ZMPs of a few
+/// centimetres).
+struct RunningError {
+  double count{0.0};
+  double sum_sq{0.0};
+  double mean{0.0};
+  double m2{0.0};
+  double max_abs{kNaN};
+  double max_abs_time_s{kNaN};
+
   void Add(double error, double t) {
-    ++samples_;
-    sum_sq_ += error * error;
-    const double delta = error - mean_;
-    mean_ += delta / static_cast<double>(samples_);
-    m2_ += delta * (error - mean_);
+    count += 1.0;
+    sum_sq += error * error;
+    const double delta = error - mean;
+    mean += delta / count;
+    m2 += delta * (error - mean);
     const double abs_error = std::abs(error);
-    if (samples_ == 1 || abs_error > max_abs_) {
-      max_abs_ = abs_error;
-      max_abs_time_s_ = t;
+    if (count == 1.0 || abs_error > max_abs) {
+      max_abs = abs_error;
+      max_abs_time_s = t;
     }
   }
 
-  ErrorStats Finish() const { return FinishStats(samples_, sum_sq_, mean_, m2_, max_abs_, max_abs_time_s_); }
+  /// Adds the statistics of other samples (Chan, Golub and LeVeque's pairwise update): the mean
+  /// moves by its share of the difference of the means, which keeps a constant exact. The larger
+  /// maximum wins, the earlier one on a tie (as one pass over the samples in time order would).
+  void Merge(const RunningError& other) {
+    if (other.count == 0.0) return;
+    if (count == 0.0) {
+      *this = other;
+      return;
+    }
+    const double total = count + other.count;
+    const double delta = other.mean - mean;
+    sum_sq += other.sum_sq;
+    mean += delta * (other.count / total);
+    m2 += other.m2 + delta * delta * (count * other.count / total);
+    if (other.max_abs > max_abs || (other.max_abs == max_abs && other.max_abs_time_s < max_abs_time_s)) {
+      max_abs = other.max_abs;
+      max_abs_time_s = other.max_abs_time_s;
+    }
+    count = total;
+  }
 
-  /// The statistics from the running sums (shared with the lanes of ErrorLanes).
-  static ErrorStats FinishStats(std::size_t samples, double sum_sq, double mean, double m2, double max_abs,
-                                double max_abs_time_s) {
+  ErrorStats Finish() const {
     ErrorStats stats;
-    stats.samples = samples;
-    if (samples == 0) return stats;
-    const double n = static_cast<double>(samples);
-    stats.rms = std::sqrt(sum_sq / n);
+    stats.samples = static_cast<std::size_t>(count);
+    if (stats.samples == 0) return stats;
+    stats.rms = std::sqrt(sum_sq / count);
     stats.max_abs = max_abs;
     stats.bias = mean;
-    stats.std = std::sqrt(std::max(0.0, m2 / n));
+    stats.std = std::sqrt(std::max(0.0, m2 / count));
     stats.max_abs_time_s = max_abs_time_s;
     return stats;
   }
-
- private:
-  std::size_t samples_{0};
-  double sum_sq_{0.0};
-  double mean_{0.0};
-  double m2_{0.0};
-  double max_abs_{kNaN};
-  double max_abs_time_s_{kNaN};
 };
 
-/// Three ErrorAccumulators side by side, one per vector lane (x, y and planar; the fourth lane is
-/// idle): lane l makes exactly the operations ErrorAccumulator::Add would make on its own errors,
-/// the samples a lane does not use leaving it as it was. One vector division serves the three
-/// running means (the divisions, not the adds, bound the scalar update). Stored as plain arrays
-/// and loaded into vectors by AddToLanes: a std::vector of vectors need not be 32-byte aligned.
+/// How many running statistics one comparison keeps: sample i goes into stripe i mod kStripes, and
+/// the stripes merge at the end (FinishStripes). Each update waits on the last one of its own
+/// stripe only (a division in Welford's chain), so the stripes' updates overlap instead of
+/// waiting on each other. Every form below stripes by the sample's index, so a masked comparison
+/// and the same samples in a group give the same bits.
+constexpr std::size_t kStripes = 4;
+
+/// The stripes merged in one fixed order: (0 + 1) + (2 + 3).
+RunningError MergeStripes(std::span<const RunningError, kStripes> stripes) {
+  RunningError low = stripes[0], high = stripes[2];
+  low.Merge(stripes[1]);
+  high.Merge(stripes[3]);
+  low.Merge(high);
+  return low;
+}
+
+/// Striped RunningErrors of one series of errors.
+class ErrorAccumulator {
+ public:
+  /// The error of sample `index`.
+  void Add(std::size_t index, double error, double t) { stripes_[index % kStripes].Add(error, t); }
+  ErrorStats Finish() const { return MergeStripes(stripes_).Finish(); }
+
+ private:
+  std::array<RunningError, kStripes> stripes_{};
+};
+
+/// Three RunningErrors side by side, one per vector lane (x, y and planar; the fourth lane is
+/// idle): lane l makes exactly the operations RunningError::Add would make on its own errors, the
+/// samples a lane does not use leaving it as it was. One vector division serves the three running
+/// means. Stored as plain arrays and loaded into vectors by AddToLanes: a std::vector of vectors
+/// need not be 32-byte aligned.
 struct ErrorLanes {
   double count[4] = {}, sum_sq[4] = {}, mean[4] = {}, m2[4] = {};
   double max_abs[4] = {kNaN, kNaN, kNaN, kNaN}, max_abs_time_s[4] = {kNaN, kNaN, kNaN, kNaN};
 
-  ErrorStats Finish(std::size_t lane) const {
-    return ErrorAccumulator::FinishStats(static_cast<std::size_t>(count[lane]), sum_sq[lane], mean[lane], m2[lane],
-                                         max_abs[lane], max_abs_time_s[lane]);
+  RunningError Lane(std::size_t lane) const {
+    return {count[lane], sum_sq[lane], mean[lane], m2[lane], max_abs[lane], max_abs_time_s[lane]};
   }
 };
 
-// ErrorAccumulator::Add on the lanes where `use` is set. Vectors go by reference (never by value:
+// RunningError::Add on the lanes where `use` is set. Vectors go by reference (never by value:
 // the ABI of a vector argument differs between the AVX2 and the baseline copies of the caller).
-inline void AddToLanes(ErrorLanes& lanes, const Double4& error, const Mask4& use, double t) {
+ZMPKIT_LANES_INLINE void AddToLanes(ErrorLanes& lanes, const Double4& error, const Mask4& use, double t) {
   Double4 old_count, old_sum_sq, old_mean, old_m2, old_max_abs, old_time;
   Load4(old_count, lanes.count);
   Load4(old_sum_sq, lanes.sum_sq);
@@ -114,12 +156,56 @@ inline void AddToLanes(ErrorLanes& lanes, const Double4& error, const Mask4& use
 
 bool Used(std::span<const std::uint8_t> use, std::size_t i) { return use.empty() || use[i] != 0; }
 
-/// 1.0 / k for k = 0 .. count (entry 0 is unused), kept per thread between calls: the lag search's
-/// running means take one per sample, and a division costs as much as the rest of the step.
-std::span<const double> Reciprocals(std::size_t count) {
-  thread_local std::vector<double> table;
-  while (table.size() <= count) table.push_back(1.0 / static_cast<double>(table.size()));
-  return {table.data(), count + 1};
+/// Running means over the pairs (a[i], b[i − shift]) where both are finite.
+struct PairMeans {
+  double mean_a{0.0};
+  double mean_b{0.0};
+  std::size_t pairs{0};
+};
+
+/// Two running means of disjoint samples as one: m = m1 + (m2 − m1) n2 / (n1 + n2), which keeps a
+/// constant exact (m2 − m1 is then 0).
+ZMPKIT_LANES_INLINE void MergeMeans(PairMeans& into, const PairMeans& other) {
+  if (other.pairs == 0) return;
+  if (into.pairs == 0) {
+    into = other;
+    return;
+  }
+  const std::size_t pairs = into.pairs + other.pairs;
+  const double share = static_cast<double>(other.pairs) / static_cast<double>(pairs);
+  into.mean_a += (other.mean_a - into.mean_a) * share;
+  into.mean_b += (other.mean_b - into.mean_b) * share;
+  into.pairs = pairs;
+}
+
+/// The means of the pairs (a[i], b[i − shift]) with both inside and finite, i in [first, end).
+/// Welford's running mean, which stays exactly c for a constant c (so a constant signal centres
+/// to exact zeros and is caught as zero variance), in four lanes that take every fourth pair: a
+/// lane's step waits on its own last step only, so the four run side by side instead of one
+/// after another; the lanes then merge (MergeMeans, exact for a constant too).
+ZMPKIT_VECTOR_CLONES PairMeans MeansOfPairs(std::span<const double> a, std::span<const double> b, std::ptrdiff_t shift,
+                                           std::ptrdiff_t first, std::ptrdiff_t end) {
+  const Double4 one = {1.0, 1.0, 1.0, 1.0};
+  Double4 mean_a = {0.0, 0.0, 0.0, 0.0}, mean_b = mean_a, count = mean_a;
+  for (std::ptrdiff_t i = first; i < end; i += 4) {
+    const auto lanes = static_cast<std::size_t>(std::min<std::ptrdiff_t>(4, end - i));
+    Double4 x, y;
+    LoadLanes(x, a.data() + i, lanes);
+    LoadLanes(y, b.data() + (i - shift), lanes);
+    Mask4 known = {-1, -1, -1, -1};
+    AndFinite(known, x);
+    AndFinite(known, y);
+    count = known ? count + one : count;
+    const Double4 weight = one / count;  // off the means' chain; inf where a lane has no pair yet (unused)
+    mean_a = known ? mean_a + (x - mean_a) * weight : mean_a;
+    mean_b = known ? mean_b + (y - mean_b) * weight : mean_b;
+  }
+  PairMeans lane[4];
+  for (std::size_t l = 0; l < 4; ++l) lane[l] = {mean_a[l], mean_b[l], static_cast<std::size_t>(count[l])};
+  MergeMeans(lane[0], lane[1]);
+  MergeMeans(lane[2], lane[3]);
+  MergeMeans(lane[0], lane[2]);
+  return lane[0];
 }
 
 /// The normalised correlation of the pairs (a[i], b[i - lag]) where both are defined.
@@ -238,7 +324,7 @@ ErrorStats CompareSeries(std::span<const double> a, std::span<const double> b, s
   ErrorAccumulator accumulator;
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (!Used(use, i) || !std::isfinite(a[i]) || !std::isfinite(b[i])) continue;
-    accumulator.Add(a[i] - b[i], t[i]);
+    accumulator.Add(i, a[i] - b[i], t[i]);
   }
   return accumulator.Finish();
 }
@@ -254,7 +340,7 @@ ErrorStats CompareSeries2(std::span<const double> ax, std::span<const double> ay
     const double dx = ax[i] - bx[i];
     const double dy = ay[i] - by[i];
     if (!std::isfinite(ax[i]) || !std::isfinite(ay[i]) || !std::isfinite(bx[i]) || !std::isfinite(by[i])) continue;
-    accumulator.Add(std::sqrt(dx * dx + dy * dy), t[i]);
+    accumulator.Add(i, std::sqrt(dx * dx + dy * dy), t[i]);
   }
   return accumulator.Finish();
 }
@@ -264,7 +350,10 @@ ZMPKIT_VECTOR_CLONES std::vector<PlanarErrorStats> ComparePlanarByGroup(
     std::span<const double> t, std::span<const std::uint8_t> group, std::size_t groups) {
   const std::size_t n = t.size();
   ZMPKIT_DEMAND(ax.size() == n && ay.size() == n && bx.size() == n && by.size() == n && group.size() == n);
-  std::vector<ErrorLanes> lanes(groups + 1);  // lanes x, y, planar of every sample, then of each group
+  // Lanes x, y, planar of the samples in no group, then of each group, kStripes each: entry e's
+  // stripe s at [kStripes e + s]. A sample goes to one entry (one division per sample: the divider
+  // bounds this loop, and it also takes the square roots); "all" is their merge.
+  std::vector<ErrorLanes> lanes(kStripes * (groups + 1));
   for (std::size_t i = 0; i < n; ++i) {
     const bool x_known = std::isfinite(ax[i]) && std::isfinite(bx[i]);
     const bool y_known = std::isfinite(ay[i]) && std::isfinite(by[i]);
@@ -274,12 +363,25 @@ ZMPKIT_VECTOR_CLONES std::vector<PlanarErrorStats> ComparePlanarByGroup(
     const double distance = x_known && y_known ? std::sqrt(dx * dx + dy * dy) : 0.0;
     const Double4 error = {dx, dy, distance, 0.0};
     const Mask4 use = {x_known ? -1LL : 0LL, y_known ? -1LL : 0LL, x_known && y_known ? -1LL : 0LL, 0LL};
-    AddToLanes(lanes[0], error, use, t[i]);
-    if (group[i] < groups) AddToLanes(lanes[group[i] + 1u], error, use, t[i]);
+    const std::size_t entry = group[i] < groups ? group[i] + 1u : 0u;
+    AddToLanes(lanes[kStripes * entry + i % kStripes], error, use, t[i]);
   }
-  std::vector<PlanarErrorStats> stats;
-  stats.reserve(lanes.size());
-  for (const ErrorLanes& l : lanes) stats.push_back({l.Finish(0), l.Finish(1), l.Finish(2)});
+  // Per entry and lane, its stripes merged; "all" then merges the entries in order.
+  std::vector<std::array<RunningError, 3>> merged(groups + 1);
+  for (std::size_t e = 0; e <= groups; ++e) {
+    for (std::size_t lane = 0; lane < 3; ++lane) {
+      std::array<RunningError, kStripes> stripes;
+      for (std::size_t s = 0; s < kStripes; ++s) stripes[s] = lanes[kStripes * e + s].Lane(lane);
+      merged[e][lane] = MergeStripes(stripes);
+    }
+  }
+  std::vector<PlanarErrorStats> stats(groups + 1);
+  std::array<RunningError, 3> all = merged[0];
+  for (std::size_t e = 1; e <= groups; ++e) {
+    for (std::size_t lane = 0; lane < 3; ++lane) all[lane].Merge(merged[e][lane]);
+    stats[e] = {merged[e][0].Finish(), merged[e][1].Finish(), merged[e][2].Finish()};
+  }
+  stats[0] = {all[0].Finish(), all[1].Finish(), all[2].Finish()};
   return stats;
 }
 
@@ -293,25 +395,11 @@ LagEstimate EstimateLagAround(std::span<const double> a, std::span<const double>
   LagEstimate estimate;
   if (!(dt > 0) || !std::isfinite(dt) || !(max_lag_s > 0) || !std::isfinite(max_lag_s)) return estimate;
 
-  // Means over the samples where both are defined. Welford's running mean stays exactly c for a
-  // constant c, so a constant signal centres to exact zeros and is caught as zero variance. Its
-  // step is multiplied by 1/count rather than divided by count: the reciprocal does not wait for
-  // the mean, so the division leaves the chain of dependent operations (constants stay exact:
-  // the first step is c·1, every later one 0).
-  double mean_a = 0.0;
-  double mean_b = 0.0;
-  std::size_t both = 0;
-  const std::span<const double> reciprocal = Reciprocals(a.size());
-  // The pairs (a[i], b[i − shift]) with both inside.
+  // Means over the pairs (a[i], b[i − shift]) with both inside and defined.
   const auto n = static_cast<std::ptrdiff_t>(a.size());
-  for (std::ptrdiff_t i = std::max<std::ptrdiff_t>(0, shift); i < std::min(n, n + shift); ++i) {
-    const double x = a[static_cast<std::size_t>(i)], y = b[static_cast<std::size_t>(i - shift)];
-    if (!std::isfinite(x) || !std::isfinite(y)) continue;
-    ++both;
-    const double weight = reciprocal[both];  // 1.0 / both, the same double
-    mean_a += (x - mean_a) * weight;
-    mean_b += (y - mean_b) * weight;
-  }
+  const PairMeans means = MeansOfPairs(a, b, shift, std::max<std::ptrdiff_t>(0, shift), std::min(n, n + shift));
+  const double mean_a = means.mean_a, mean_b = means.mean_b;
+  const std::size_t both = means.pairs;
   estimate.samples = both;
   // The small addend keeps 0.05 s / 0.001 s at 50 lags when the quotient rounds to 49.999...
   const double lag_range = std::floor(max_lag_s / dt + 1e-9);

@@ -382,6 +382,7 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   MotionRows outputs(motion, lanes);
   BlockRows out_block = BlockRows::Zero(static_cast<Eigen::Index>(lanes.output_rows()), kBlockSamples);
   std::vector<unsigned char> known(kBlockSamples);
+  Eigen::Matrix<double, 1, kBlockSamples> finite_test;
   const auto rows_at = [](const BlockRows& m, Eigen::Index j) {
     return LaneRows{m.size() > 0 ? m.data() + j : nullptr, static_cast<std::size_t>(kBlockSamples)};
   };
@@ -408,12 +409,21 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
     // block, which stay in cache, rather than 2 nq rows of the trial, which the prefetcher cannot
     // follow all at once (each a stream of its own).
     for (Eigen::Index r = 0; r < 2 * nq; ++r) rate_block.row(r).head(count) = rates.row(r).segment(first, count);
-    for (Eigen::Index j = 0; j < count; ++j) {
-      const Eigen::Index K = first + j;
-      bool sample_known = q_block.col(j).allFinite();
-      if (!base->fixed) sample_known = sample_known && base->p.col(K).allFinite() && base->rpy.col(K).allFinite();
-      known[static_cast<std::size_t>(j)] = sample_known;
+    // A sample is known when its coordinates and base pose are all finite: x − x is 0 for a finite
+    // x and NaN otherwise, summed down the block's rows a row at a time (which vectorises, where a
+    // test down each column would not).
+    finite_test.setZero();
+    const auto add_rows = [&](const BlockRows& rows) {
+      for (Eigen::Index i = 0; i < rows.rows(); ++i) {
+        finite_test.head(count) += rows.row(i).head(count) - rows.row(i).head(count);
+      }
+    };
+    add_rows(q_block);
+    if (!base->fixed) {
+      add_rows(p_block);
+      add_rows(rpy_block);
     }
+    for (Eigen::Index j = 0; j < count; ++j) known[static_cast<std::size_t>(j)] = finite_test(j) == 0.0;
     for (Eigen::Index j = 0; j < count; j += KinematicsLanes::kLanes) {
       // (No rows without joints: no pointer into them either.)
       lanes.Compute(rows_at(q_block, j), rows_at(cos_block, j), rows_at(sin_block, j), rows_at(rate_block, j),

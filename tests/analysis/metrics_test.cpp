@@ -233,8 +233,23 @@ TEST(ComparePlanarByGroupTest, KnownErrorsPerGroup) {
   EXPECT_TRUE(std::isnan(stats[3].planar.bias));
 }
 
+// "All" merges the groups' sums (and the rest's), so its sums are formed in another order than one
+// pass over every sample: the same numbers to rounding, the same count and maximum exactly.
+void ExpectCloseStats(const ErrorStats& actual, const ErrorStats& expected, const std::string& what) {
+  EXPECT_EQ(actual.samples, expected.samples) << what;
+  EXPECT_EQ(actual.max_abs, expected.max_abs) << what;
+  EXPECT_EQ(actual.max_abs_time_s, expected.max_abs_time_s) << what;
+  for (const auto& [a, e, name] : {std::tuple{actual.rms, expected.rms, "rms"},
+                                   std::tuple{actual.bias, expected.bias, "bias"},
+                                   std::tuple{actual.std, expected.std, "std"}}) {
+    EXPECT_NEAR(a, e, 1e-14 * std::abs(e)) << what << " " << name;
+    EXPECT_NE(a, 0.0) << what << " " << name;  // the data make each of them nonzero
+  }
+}
+
 TEST(ComparePlanarByGroupTest, EqualsCompareSeriesWithTheGroupsMasksToTheLastBit) {
-  // The oracle: CompareSeries and CompareSeries2 over each group's mask.
+  // The oracle: CompareSeries and CompareSeries2 over each group's mask; over every sample, to
+  // rounding (ExpectCloseStats).
   const std::size_t n = 5000;
   std::vector<double> ax(n), ay(n), bx(n), by(n), t(n);
   std::vector<std::uint8_t> group(n);
@@ -259,14 +274,39 @@ TEST(ComparePlanarByGroupTest, EqualsCompareSeriesWithTheGroupsMasksToTheLastBit
       for (std::size_t i = 0; i < n; ++i) use[i] = group[i] == g - 1 ? 1 : 0;
     }
     const std::string what = "entry " + std::to_string(g);
-    ExpectSameStats(stats[g].x, CompareSeries(ax, bx, t, use), what + " x");
-    ExpectSameStats(stats[g].y, CompareSeries(ay, by, t, use), what + " y");
-    ExpectSameStats(stats[g].planar, CompareSeries2(ax, ay, bx, by, t, use), what + " planar");
+    const auto expect = g == 0 ? ExpectCloseStats : ExpectSameStats;
+    expect(stats[g].x, CompareSeries(ax, bx, t, use), what + " x");
+    expect(stats[g].y, CompareSeries(ay, by, t, use), what + " y");
+    expect(stats[g].planar, CompareSeries2(ax, ay, bx, by, t, use), what + " planar");
   }
-  // No groups: the overall entry alone.
+  // No groups: the overall entry alone, one pass over every sample, as CompareSeries makes it.
   const std::vector<PlanarErrorStats> overall = ComparePlanarByGroup(ax, ay, bx, by, t, group, 0);
   ASSERT_EQ(overall.size(), 1u);
-  ExpectSameStats(overall[0].planar, stats[0].planar, "groups = 0");
+  ExpectSameStats(overall[0].x, CompareSeries(ax, bx, t), "groups = 0 x");
+  ExpectSameStats(overall[0].planar, CompareSeries2(ax, ay, bx, by, t), "groups = 0 planar");
+  ExpectCloseStats(overall[0].planar, stats[0].planar, "groups = 0 against 3 groups");
+}
+
+TEST(ComparePlanarByGroupTest, MergedGroupsKeepTheSpreadUnderALargeBias) {
+  // x errors 1000 ± 0.001 alternating, in runs of 250 samples per group (and some in none): "all"
+  // merges the groups' running sums, which must keep the spread as one pass does.
+  const std::size_t n = 60000;
+  std::vector<double> ax(n), zero(n, 0.0), t(n);
+  std::vector<std::uint8_t> group(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    ax[i] = 1000.0 + (i % 2 == 0 ? 1e-3 : -1e-3);
+    t[i] = static_cast<double>(i) * kDt;
+    group[i] = static_cast<std::uint8_t>((i / 250) % 4);  // 3: no group of its own
+  }
+  const std::vector<PlanarErrorStats> stats = ComparePlanarByGroup(ax, zero, zero, zero, t, group, 3);
+  EXPECT_EQ(stats[0].x.samples, n);
+  EXPECT_NEAR(stats[0].x.bias, 1000.0, 1e-9);
+  EXPECT_NEAR(stats[0].x.std, 1e-3, 1e-12);
+  EXPECT_NEAR(stats[0].x.rms, std::sqrt(1e6 + 1e-6), 1e-9);
+  for (std::size_t g = 1; g <= 3; ++g) {
+    EXPECT_EQ(stats[g].x.samples, n / 4) << g;
+    EXPECT_NEAR(stats[g].x.std, 1e-3, 1e-12) << g;
+  }
 }
 
 TEST(ComparePlanarByGroupTest, EmptyInputAndMismatchedLengths) {

@@ -25,6 +25,9 @@ struct ErrorStats {
 
 /// Error statistics of a - b over the samples where both are finite and, when `use` is not
 /// empty, `use[i] != 0`. `a`, `b`, `t` (and a non-empty `use`) must have the same length.
+/// The running sums (Welford's, for the mean and spread) are kept in four stripes, sample i in
+/// stripe i mod 4, merged at the end (Chan et al.): the same statistics to rounding as one running
+/// sum, with four updates in flight instead of one.
 ErrorStats CompareSeries(std::span<const double> a, std::span<const double> b, std::span<const double> t,
                          std::span<const std::uint8_t> use = {});
 
@@ -44,9 +47,11 @@ struct PlanarErrorStats {
 
 /// PlanarErrorStats of (ax, ay) - (bx, by) over every sample (entry 0) and, in the same pass, over
 /// each group of samples: entry g + 1 covers the samples with group[i] == g, for g < groups (a
-/// sample of any other group value counts in entry 0 only). The numbers are those of
-/// CompareSeries and CompareSeries2 with the matching masks, to the last bit; one pass instead of
-/// 3 (1 + groups), with the running sums of the groups side by side rather than one after another.
+/// sample of any other group value counts in entry 0 only). One pass instead of 1 + groups, each
+/// sample updating one set of running sums (its group's, or those of the samples in no group),
+/// which then merge into entry 0. The groups' numbers are those of CompareSeries and
+/// CompareSeries2 with the matching masks, to the last bit; entry 0's are theirs over every
+/// sample to rounding (its sums merge in another order), its counts and maximum exactly.
 /// @pre ax, ay, bx, by, t and group of one length (ZMPKIT_DEMAND)
 std::vector<PlanarErrorStats> ComparePlanarByGroup(std::span<const double> ax, std::span<const double> ay,
                                                    std::span<const double> bx, std::span<const double> by,
