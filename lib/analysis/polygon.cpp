@@ -27,7 +27,7 @@ struct EdgeSurvey {
   double distance_sq{std::numeric_limits<double>::infinity()};
 };
 
-EdgeSurvey SurveyEdges(const Polygon2& polygon, const Eigen::Vector2d& p) {
+EdgeSurvey SurveyEdges(PolygonView polygon, const Eigen::Vector2d& p) {
   EdgeSurvey survey;
   const Eigen::Vector2d* a = &polygon.back();
   for (const Eigen::Vector2d& b : polygon) {
@@ -104,7 +104,7 @@ Polygon2 ConvexHull(std::span<const Eigen::Vector2d> points) {
   return hull;
 }
 
-double SignedDistance(const Polygon2& polygon, const Eigen::Vector2d& p) {
+double SignedDistance(PolygonView polygon, const Eigen::Vector2d& p) {
   if (polygon.empty()) return kNaN;
   const EdgeSurvey survey = SurveyEdges(polygon, p);
   if (!survey.finite) return kNaN;
@@ -117,7 +117,7 @@ double SignedDistance(const Polygon2& polygon, const Eigen::Vector2d& p) {
   return inside ? distance : -distance;
 }
 
-bool Contains(const Polygon2& polygon, const Eigen::Vector2d& p) {
+bool Contains(PolygonView polygon, const Eigen::Vector2d& p) {
   if (polygon.size() >= 3) {
     bool any_left = false;
     bool any_right = false;
@@ -136,7 +136,7 @@ bool Contains(const Polygon2& polygon, const Eigen::Vector2d& p) {
   return SignedDistance(polygon, p) == 0.0;  // false for NaN
 }
 
-double Area(const Polygon2& polygon) {
+double Area(PolygonView polygon) {
   if (polygon.size() < 3) return 0.0;
   double twice_area = 0.0;
   const Eigen::Vector2d* a = &polygon.back();

@@ -16,7 +16,7 @@ namespace zmpkit {
 /// distance[l] = SignedDistance(polygon, (x[l], y[l])), to the bit: every lane makes the
 /// operations SignedDistance makes on its point (a lane whose point is not finite ends NaN, as
 /// SignedDistance does). Inlined into the vector-cloned loop that calls it.
-ZMPKIT_LANES_INLINE void SignedDistanceLanes(const Polygon2& polygon, const Double4& x, const Double4& y,
+ZMPKIT_LANES_INLINE void SignedDistanceLanes(PolygonView polygon, const Double4& x, const Double4& y,
                                              Double4& distance) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   if (polygon.empty()) {

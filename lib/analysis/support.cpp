@@ -24,7 +24,7 @@ const char* const kMarginSeries[] = {"zmp_actual", "zmp_eq4", "zmp_full", "zmp_e
 // The margins of several series (2 x n each: x, y) to the support polygon of every sample, each
 // series' margin NaN where the polygon is empty or its point unknown: four series per pass over a
 // polygon's edges (SignedDistanceLanes).
-ZMPKIT_VECTOR_CLONES void MarginsOf(const std::vector<Polygon2>& support, std::span<const SeriesRows* const> series,
+ZMPKIT_VECTOR_CLONES void MarginsOf(const PolygonSeries& support, std::span<const SeriesRows* const> series,
                                     std::span<double* const> margins) {
   const Double4 nan = {kNaN, kNaN, kNaN, kNaN};
   for (std::size_t k = 0; k < support.size(); ++k) {
@@ -44,7 +44,7 @@ ZMPKIT_VECTOR_CLONES void MarginsOf(const std::vector<Polygon2>& support, std::s
 
 // Two points' signed distances to a foot's sole at every sample (the exact and the Eq.8 CoP), in
 // one pass over each sole's edges; NaN where a point is unknown or the sole empty.
-ZMPKIT_VECTOR_CLONES void SoleMarginsOf(const std::vector<Polygon2>& sole, const SeriesRows& first,
+ZMPKIT_VECTOR_CLONES void SoleMarginsOf(const PolygonSeries& sole, const SeriesRows& first,
                                         const SeriesRows& second, std::span<double> first_margin,
                                         std::span<double> second_margin) {
   for (std::size_t k = 0; k < sole.size(); ++k) {
@@ -59,10 +59,13 @@ ZMPKIT_VECTOR_CLONES void SoleMarginsOf(const std::vector<Polygon2>& sole, const
 
 }  // namespace
 
-std::vector<Polygon2> SolePolygonsInWorld(const RobotModel& model, const FootGeometry& foot, const FootMotion& motion) {
+PolygonSeries SolePolygonsInWorld(const RobotModel& model, const FootGeometry& foot, const FootMotion& motion) {
   const auto n = static_cast<std::size_t>(motion.p_WS.cols());
-  std::vector<Polygon2> polygons(n);
-  if (foot.sole_index < 0) return polygons;
+  PolygonSeries polygons;
+  if (foot.sole_index < 0) {
+    polygons.AppendEmpty(n);
+    return polygons;
+  }
   const Sole& sole = model.soles[static_cast<std::size_t>(foot.sole_index)];
   const Sensor& sensor = model.sensors[static_cast<std::size_t>(foot.sensor_index)];
   ZMPKIT_DEMAND_MSG(sole.link == sensor.link, "a foot's sole is on its sensor's link");
@@ -70,34 +73,51 @@ std::vector<Polygon2> SolePolygonsInWorld(const RobotModel& model, const FootGeo
   const RigidTransform X_SF = sensor.X_LS.inverse() * sole.X_LF;
   std::vector<Eigen::Vector3d> corners_S;
   for (const Eigen::Vector2d& v_F : sole.polygon_F) corners_S.push_back(X_SF * Eigen::Vector3d(v_F.x(), v_F.y(), 0.0));
+  polygons.Reserve(n, n * corners_S.size());
+  Polygon2 polygon;
   for (std::size_t k = 0; k < n; ++k) {
     const auto K = static_cast<Eigen::Index>(k);
-    if (!motion.p_WS.col(K).allFinite()) continue;
+    if (!motion.p_WS.col(K).allFinite()) {
+      polygons.AppendEmpty(1);
+      continue;
+    }
     // Only the x and y rows of R_WS reach the ground projection.
     double R[6];
     for (int i = 0; i < 6; ++i) R[i] = motion.R_WS(i, K);
-    Polygon2& polygon = polygons[k];
-    polygon.reserve(corners_S.size());
+    polygon.clear();
     for (const Eigen::Vector3d& c : corners_S) {
       polygon.emplace_back(motion.p_WS(0, K) + R[0] * c.x() + R[1] * c.y() + R[2] * c.z(),
                            motion.p_WS(1, K) + R[3] * c.x() + R[4] * c.y() + R[5] * c.z());
     }
     // A sole seen from below (a foot turned over) would be clockwise; the hull restores CCW order.
-    if (Area(polygon) < 0.0) polygon = ConvexHull(polygon);
+    if (Area(polygon) < 0.0) ConvexHull(polygon, polygon);
+    polygons.Append(polygon);
   }
   return polygons;
 }
 
 void ComputeSupport(ZmpAnalysis& a) {
   const std::size_t n = a.t.size();
-  a.support_W.assign(n, {});
+  a.support_W = PolygonSeries();
+  // A hull has at most the corners of the soles in contact: room for all of them.
+  std::size_t sole_vertices = 0;
+  for (const FootAnalysis& foot : a.feet) sole_vertices += foot.sole_W.vertex_count();
+  a.support_W.Reserve(n, sole_vertices);
   std::vector<Eigen::Vector2d> corners;
+  Polygon2 hull;
   for (std::size_t k = 0; k < n; ++k) {
     corners.clear();
     for (const FootAnalysis& foot : a.feet) {
-      if (foot.contact.in_contact[k]) corners.insert(corners.end(), foot.sole_W[k].begin(), foot.sole_W[k].end());
+      if (!foot.contact.in_contact[k]) continue;
+      const PolygonView sole = foot.sole_W[k];
+      corners.insert(corners.end(), sole.begin(), sole.end());
     }
-    if (!corners.empty()) ConvexHull(corners, a.support_W[k]);
+    if (corners.empty()) {
+      a.support_W.AppendEmpty(1);
+      continue;
+    }
+    ConvexHull(corners, hull);
+    a.support_W.Append(hull);
   }
   if (a.feet.empty()) return;
   const std::size_t first_margin = a.margins.size();

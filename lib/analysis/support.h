@@ -8,7 +8,7 @@ namespace zmpkit {
 
 /// A foot's sole polygon in world at every sample, projected on the ground (CCW); empty where
 /// the sensor pose is unknown or the foot has no sole. The sole is on the sensor's link.
-std::vector<Polygon2> SolePolygonsInWorld(const RobotModel& model, const FootGeometry& foot, const FootMotion& motion);
+PolygonSeries SolePolygonsInWorld(const RobotModel& model, const FootGeometry& foot, const FootMotion& motion);
 
 /// Fills support_W (the hull of the soles in contact) and margins (signed distance of the ZMPs and
 /// the CoM's ground projection to the polygon's edge, positive inside).

@@ -86,7 +86,7 @@ void AppendPiece(std::span<const double> t, const Trace& trace, double from, dou
   add(to);
 }
 
-std::vector<std::array<double, 2>> Vertices(const Polygon2& polygon) {
+std::vector<std::array<double, 2>> Vertices(PolygonView polygon) {
   std::vector<std::array<double, 2>> vertices;
   vertices.reserve(polygon.size());
   for (const Eigen::Vector2d& v : polygon) vertices.push_back({v.x(), v.y()});
@@ -218,7 +218,7 @@ Figure FrameScenes::TopView(double t) const {
     const std::string name = foot.geometry.sensor;
     for (const ContactEvent& event : foot.events) {
       if (event.kind != ContactEventKind::kTouchdown || !(event.time_s >= t_begin_) || event.time_s > t) continue;
-      const Polygon2& sole = foot.sole_W[std::min(event.sample, a_.t.size() - 1)];
+      const PolygonView sole = foot.sole_W[std::min(event.sample, a_.t.size() - 1)];
       if (sole.empty()) continue;
       const std::array<double, 2> c = [&] {
         Eigen::Vector2d sum = Eigen::Vector2d::Zero();
@@ -228,7 +228,7 @@ Figure FrameScenes::TopView(double t) const {
       }();
       panel.markers.push_back({"", Marker::Shape::kTriangle, c[0], c[1], 3.0, FootStyle(f).color, false});
     }
-    const Polygon2& sole = foot.sole_W[at.k];
+    const PolygonView sole = foot.sole_W[at.k];
     if (sole.empty()) continue;
     PolygonShape shape;
     const bool in_contact = foot.contact.in_contact.size() == a_.t.size() && foot.contact.in_contact[at.k] != 0;

@@ -56,14 +56,14 @@ std::vector<std::size_t> HistoryBounds(std::span<const double> t, const TimeWind
   return bounds;
 }
 
-std::array<double, 2> Centroid(const Polygon2& polygon) {
+std::array<double, 2> Centroid(PolygonView polygon) {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   for (const Eigen::Vector2d& v : polygon) sum += v;
   sum /= static_cast<double>(polygon.size());
   return {sum.x(), sum.y()};
 }
 
-std::vector<std::array<double, 2>> Vertices(const Polygon2& polygon) {
+std::vector<std::array<double, 2>> Vertices(PolygonView polygon) {
   std::vector<std::array<double, 2>> vertices;
   for (const Eigen::Vector2d& v : polygon) vertices.push_back({v.x(), v.y()});
   return vertices;

@@ -28,6 +28,33 @@ Polygon2 Concatenate(const Polygon2& a, const Polygon2& b) {
   return all;
 }
 
+TEST(PolygonSeriesTest, SamplesKeepTheirOwnVerticesInOrder) {
+  PolygonSeries series;
+  EXPECT_EQ(series.size(), 0u);
+  EXPECT_TRUE(series.empty());
+  const Polygon2 triangle = {V(0, 0), V(1, 0), V(0, 1)};
+  const Polygon2 square = {V(0, 0), V(2, 0), V(2, 2), V(0, 2)};
+  series.Reserve(5, 7);
+  series.Append(triangle);
+  series.AppendEmpty(2);
+  series.Append(square);
+  series.Append(Polygon2{});
+  ASSERT_EQ(series.size(), 5u);
+  EXPECT_FALSE(series.empty());
+  EXPECT_EQ(series.vertex_count(), 7u);
+  ASSERT_EQ(series[0].size(), 3u);
+  EXPECT_TRUE(series[1].empty());
+  EXPECT_TRUE(series[2].empty());
+  ASSERT_EQ(series[3].size(), 4u);
+  EXPECT_TRUE(series[4].empty());
+  for (std::size_t v = 0; v < 3; ++v) EXPECT_EQ(series[0][v], triangle[v]) << v;
+  for (std::size_t v = 0; v < 4; ++v) EXPECT_EQ(series[3][v], square[v]) << v;
+  // A sample is a polygon to the geometry as a Polygon2 is.
+  EXPECT_DOUBLE_EQ(Area(series[3]), 4.0);
+  EXPECT_DOUBLE_EQ(SignedDistance(series[3], V(1.0, 0.5)), 0.5);
+  EXPECT_TRUE(std::isnan(SignedDistance(series[1], V(0, 0))));
+}
+
 TEST(ConvexHullTest, SquareDropsInteriorRepeatedAndCollinearPoints) {
   const Polygon2 points = {V(0.5, 0.5), V(1, 1), V(0.5, 0), V(0, 0), V(1, 0.25), V(0, 1),
                            V(1, 0),     V(0, 0), V(0.2, 0.7), V(0.5, 1), V(1, 1)};

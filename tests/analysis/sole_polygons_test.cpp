@@ -51,7 +51,7 @@ TEST(SolePolygonsInWorld, FollowTheSolePoseOfTheScalarKinematics) {
       if (Area(expected[k]) < 0.0) expected[k] = ConvexHull(expected[k]);
     }
     motion.p_WS(1, 5) = std::nan("");  // sample 5 unknown
-    const std::vector<Polygon2> polygons = SolePolygonsInWorld(model, foot, motion);
+    const PolygonSeries polygons = SolePolygonsInWorld(model, foot, motion);
     ASSERT_EQ(polygons.size(), n);
     for (std::size_t k = 0; k < n; ++k) {
       SCOPED_TRACE(::testing::Message() << "trial " << trial << " sample " << k);
@@ -67,7 +67,9 @@ TEST(SolePolygonsInWorld, FollowTheSolePoseOfTheScalarKinematics) {
       }
     }
     foot.sole_index = -1;
-    for (const Polygon2& polygon : SolePolygonsInWorld(model, foot, motion)) EXPECT_TRUE(polygon.empty());
+    const PolygonSeries without_sole = SolePolygonsInWorld(model, foot, motion);
+    ASSERT_EQ(without_sole.size(), n);
+    for (std::size_t k = 0; k < n; ++k) EXPECT_TRUE(without_sole[k].empty());
   }
 }
 

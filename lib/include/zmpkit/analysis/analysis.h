@@ -70,7 +70,7 @@ struct FootAnalysis {
   ContactDetection contact;
   std::vector<ContactEvent> events;
   /// The sole's polygon in world per sample (empty when the foot has no sole or is unknown).
-  std::vector<Polygon2> sole_W;
+  PolygonSeries sole_W;
   /// The exact CoP's signed distance to the sole per sample [m] (positive inside; NaN where the
   /// CoP is masked or unknown, or the foot has no sole): what the outside-sole flags and the sensor
   /// frame check read.
@@ -110,7 +110,7 @@ struct ZmpAnalysis {
   std::vector<Phase> phase;        ///< per sample (flight when the feet are unknown)
   std::vector<PhaseInterval> phases;
   std::vector<Step> steps;
-  std::vector<Polygon2> support_W; ///< the support polygon per sample (empty in flight)
+  PolygonSeries support_W;         ///< the support polygon per sample (empty in flight)
   /// Signed distance to the support polygon's edge (positive inside) of each series named here.
   std::vector<std::pair<std::string, std::vector<double>>> margins;
   std::vector<Flag> flags;
