@@ -70,6 +70,10 @@ ZMPKIT_VECTOR_CLONES std::array<std::size_t, 2> FootCopLanes(const FootCopRows& 
     const std::size_t count = std::min<std::size_t>(4, n - k);
     Double4 F[3], M[3], p[3], R[9];
     Mask4 valid = {-1, -1, -1, -1};
+    for (std::size_t i = 0; i < 3; ++i) PrefetchAhead(rows.p_WS[i] + k);
+    for (std::size_t i = 0; i < 9; ++i) PrefetchAhead(rows.R_WS[i] + k);
+    for (std::size_t i = 0; i < 3; ++i) PrefetchAhead(rows.F_W[i] + k), PrefetchAhead(rows.M_W[i] + k);
+    for (std::size_t i = 0; i < 2; ++i) PrefetchAhead(rows.exact[i] + k), PrefetchAhead(rows.eq8[i] + k);
     for (std::size_t i = 0; i < 3; ++i) {
       LoadStridedLanes(F[i], rows.F_S + 3 * k + i, 3, count);
       LoadStridedLanes(M[i], rows.M_S + 3 * k + i, 3, count);
@@ -150,6 +154,12 @@ ZMPKIT_VECTOR_CLONES std::array<std::size_t, 3> NetZmpLanes(std::span<const NetF
       Double4 F[3], M[3], p[3], e[2];
       Mask4 known = {-1, -1, -1, -1};
       for (std::size_t i = 0; i < 3; ++i) {
+        PrefetchAhead(foot.F_W[i] + k);
+        PrefetchAhead(foot.M_W[i] + k);
+        PrefetchAhead(foot.p_WS[i] + k);
+      }
+      for (std::size_t i = 0; i < 2; ++i) PrefetchAhead(foot.eq8[i] + k);
+      for (std::size_t i = 0; i < 3; ++i) {
         LoadLanes(F[i], foot.F_W[i] + k, count);
         LoadLanes(M[i], foot.M_W[i] + k, count);
         LoadLanes(p[i], foot.p_WS[i] + k, count);
@@ -176,6 +186,12 @@ ZMPKIT_VECTOR_CLONES std::array<std::size_t, 3> NetZmpLanes(std::span<const NetF
       eq8_y += pressing ? F[2] * e[1] : zero;
       feet_in_contact += pressing ? one : zero;
     }
+    for (std::size_t i = 0; i < 2; ++i) {
+      PrefetchAhead(out.exact[i] + k);
+      PrefetchAhead(out.eq8[i] + k);
+      PrefetchAhead(out.exact_unmasked[i] + k);
+    }
+    PrefetchAhead(out.fz_total + k);
     // Every foot known and the feet together pressing: the unmasked net ZMP.
     const Double4 unmasked_x = all_x / fz_all, unmasked_y = all_y / fz_all;
     const Mask4 pressing_together = all_known & (fz_all > zero);

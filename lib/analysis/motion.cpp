@@ -107,6 +107,13 @@ std::optional<BaseSeries> ReadBase(const Trial& trial, const RobotModel& model, 
   return base;
 }
 
+// Hints to bring `count` values from p on into the cache, a line (8 doubles) at a time: the next
+// block of a row while this one is being copied (the block copies below walk dozens of rows side
+// by side, more streams than the hardware prefetcher follows). Past a row's end: harmless.
+void PrefetchValues(const double* p, Eigen::Index count) {
+  for (Eigen::Index i = 0; i < count; i += 8) __builtin_prefetch(p + i);
+}
+
 // rows(j, k) = columns(component[j], k) for the components' rows and the columns' samples:
 // sample-major values one series per row. A block of samples at a time, so that both sides are
 // read and written in stretches.
@@ -117,6 +124,7 @@ void CopyTransposed(const Eigen::MatrixXd& columns, std::span<const int> compone
     const Eigen::Index end = std::min(first + kBlock, columns.cols());
     for (Eigen::Index j = 0; j < count; ++j) {
       const Eigen::Index c = component[static_cast<std::size_t>(j)];
+      PrefetchValues(&rows(j, 0) + end, kBlock);
       for (Eigen::Index k = first; k < end; ++k) rows(j, k) = columns(c, k);
     }
   }
@@ -154,6 +162,7 @@ class MotionRows {
   template <typename Block>
   void Store(Eigen::Index K, Eigen::Index count, const Block& block) {
     for (std::size_t r = 0; r < row_.size(); ++r) {
+      PrefetchValues(row_[r] + K + count, count);  // the next block's
       std::copy_n(block.row(static_cast<Eigen::Index>(r)).data(), count, row_[r] + K);
     }
   }
@@ -408,7 +417,10 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
     // The block's rates side by side: the lanes below then read 2 nq neighbouring rows of the
     // block, which stay in cache, rather than 2 nq rows of the trial, which the prefetcher cannot
     // follow all at once (each a stream of its own).
-    for (Eigen::Index r = 0; r < 2 * nq; ++r) rate_block.row(r).head(count) = rates.row(r).segment(first, count);
+    for (Eigen::Index r = 0; r < 2 * nq; ++r) {
+      PrefetchValues(rates.row(r).data() + first + count, kBlockSamples);  // the next block's
+      rate_block.row(r).head(count) = rates.row(r).segment(first, count);
+    }
     // A sample is known when its coordinates and base pose are all finite: x − x is 0 for a finite
     // x and NaN otherwise, summed down the block's rows a row at a time (which vectorises, where a
     // test down each column would not).

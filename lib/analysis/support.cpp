@@ -29,6 +29,10 @@ ZMPKIT_VECTOR_CLONES void MarginsOf(const PolygonSeries& support, std::span<cons
   const Double4 nan = {kNaN, kNaN, kNaN, kNaN};
   for (std::size_t k = 0; k < support.size(); ++k) {
     const auto K = static_cast<Eigen::Index>(k);
+    if (k % 8 == 0) {  // a cache line of each row every 8 samples
+      for (const SeriesRows* rows : series) PrefetchAhead(&(*rows)(0, K)), PrefetchAhead(&(*rows)(1, K));
+      for (double* margin : margins) PrefetchAhead(margin + k);
+    }
     for (std::size_t first = 0; first < series.size(); first += 4) {
       const std::size_t count = std::min<std::size_t>(4, series.size() - first);
       Double4 x = nan, y = nan, distance;
@@ -49,6 +53,11 @@ ZMPKIT_VECTOR_CLONES void SoleMarginsOf(const PolygonSeries& sole, const SeriesR
                                         std::span<double> second_margin) {
   for (std::size_t k = 0; k < sole.size(); ++k) {
     const auto K = static_cast<Eigen::Index>(k);
+    if (k % 8 == 0) {  // a cache line of each row every 8 samples
+      for (const SeriesRows* rows : {&first, &second}) PrefetchAhead(&(*rows)(0, K)), PrefetchAhead(&(*rows)(1, K));
+      PrefetchAhead(first_margin.data() + k);
+      PrefetchAhead(second_margin.data() + k);
+    }
     const Double4 x = {first(0, K), second(0, K), kNaN, kNaN}, y = {first(1, K), second(1, K), kNaN, kNaN};
     Double4 distance;
     SignedDistanceLanes(sole[k], x, y, distance);

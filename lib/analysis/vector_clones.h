@@ -62,6 +62,14 @@ ZMPKIT_LANES_INLINE void StoreLanes(const Double4& v, double* p, std::size_t cou
   for (std::size_t l = 0; l < count; ++l) p[l] = v[l];
 }
 
+/// How far ahead of the values in hand PrefetchAhead asks for a row: 8 iterations of four.
+inline constexpr std::size_t kPrefetchValues = 32;
+
+/// A hint to bring the row's values kPrefetchValues past p into the cache (one cache line): for the
+/// loops that walk more rows side by side than the hardware prefetcher follows, each row a stream
+/// of its own. A hint past the end of a row is harmless (a prefetch never faults).
+ZMPKIT_LANES_INLINE void PrefetchAhead(const double* p) { __builtin_prefetch(p + kPrefetchValues); }
+
 /// known &= the lanes of v that hold a finite value (x − x is NaN for NaN and ±∞): what stays known
 /// once v takes part.
 ZMPKIT_LANES_INLINE void AndFinite(Mask4& known, const Double4& v) {
