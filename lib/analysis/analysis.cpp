@@ -245,8 +245,8 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
     a.has_true_cop = true;
   }
 
-  ComputeSupport(a);
-  FlagSpikes(a);
+  const NamedDistances flagged_distances = ComputeSupport(a);
+  FlagSpikes(a, flagged_distances);
   CompareAll(a, trial);
   AddLoggedLinkChecks(a);
   return a;

@@ -20,6 +20,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The series whose margin to the support polygon the analysis reports.
 const char* const kMarginSeries[] = {"zmp_actual", "zmp_eq4", "zmp_full", "zmp_eq5", "zmp_eq6", "planned_zmp"};
+// The series flagged where they leave the support polygon.
+const char* const kFlaggedSeries[] = {"zmp_actual", "zmp_actual_unmasked", "zmp_eq4_raw", "zmp_eq4", "zmp_full"};
 
 // The margins of several series (2 x n each: x, y) to the support polygon of every sample, each
 // series' margin NaN where the polygon is empty or its point unknown: four series per pass over a
@@ -105,7 +107,7 @@ PolygonSeries SolePolygonsInWorld(const RobotModel& model, const FootGeometry& f
   return polygons;
 }
 
-void ComputeSupport(ZmpAnalysis& a) {
+NamedDistances ComputeSupport(ZmpAnalysis& a) {
   const std::size_t n = a.t.size();
   a.support_W = PolygonSeries();
   // A hull has at most the corners of the soles in contact: room for all of them.
@@ -128,7 +130,8 @@ void ComputeSupport(ZmpAnalysis& a) {
     ConvexHull(corners, hull);
     a.support_W.Append(hull);
   }
-  if (a.feet.empty()) return;
+  NamedDistances flagged_only;
+  if (a.feet.empty()) return flagged_only;
   const std::size_t first_margin = a.margins.size();
   std::vector<const SeriesRows*> series;
   for (const char* name : kMarginSeries) {
@@ -139,12 +142,23 @@ void ComputeSupport(ZmpAnalysis& a) {
   }
   a.margins.emplace_back("com", std::vector<double>(n));
   series.push_back(&a.reference.com);  // rows x, y, z: the first two are its ground projection
-  std::vector<double*> margins;
-  for (std::size_t m = first_margin; m < a.margins.size(); ++m) margins.push_back(a.margins[m].second.data());
-  MarginsOf(a.support_W, series, margins);
+  // The flagged series without a margin series, measured in the same walks (four series a walk).
+  for (const char* name : kFlaggedSeries) {
+    const ZmpSeries* zmp = a.FindZmp(name);
+    const bool has_margin =
+        std::any_of(a.margins.begin(), a.margins.end(), [&](const auto& m) { return m.first == name; });
+    if (zmp == nullptr || has_margin) continue;
+    flagged_only.emplace_back(name, std::vector<double>(n));
+    series.push_back(&zmp->p);
+  }
+  std::vector<double*> out;
+  for (std::size_t m = first_margin; m < a.margins.size(); ++m) out.push_back(a.margins[m].second.data());
+  for (auto& [name, d] : flagged_only) out.push_back(d.data());
+  MarginsOf(a.support_W, series, out);
+  return flagged_only;
 }
 
-void FlagSpikes(ZmpAnalysis& a) {
+void FlagSpikes(ZmpAnalysis& a, const NamedDistances& distances) {
   const SpikeOptions& spikes = a.options.spikes;
   auto append = [&](std::vector<Flag> more) {
     a.flags.insert(a.flags.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
@@ -166,30 +180,14 @@ void FlagSpikes(ZmpAnalysis& a) {
     a.sweep.push_back(SweepForceThresholdOfDistances(foot.fz, foot.cop.eq8_unmasked.p, eq8_margin,
                                                      a.options.sweep_thresholds_N, a.dt, spikes.max_outside_sole_m));
   }
-  // The series flagged against the support polygon; those without a margin series get their
-  // distances here, together (MarginsOf), those with one read it.
-  const char* const flagged[] = {"zmp_actual", "zmp_actual_unmasked", "zmp_eq4_raw", "zmp_eq4", "zmp_full"};
-  std::vector<std::pair<std::string, std::vector<double>>> distances;
-  if (!a.feet.empty()) {
-    std::vector<const SeriesRows*> unmeasured;
-    for (const char* name : flagged) {
-      const ZmpSeries* series = a.FindZmp(name);
-      const bool has_margin =
-          std::any_of(a.margins.begin(), a.margins.end(), [&](const auto& m) { return m.first == name; });
-      if (series == nullptr || has_margin) continue;
-      distances.emplace_back(name, std::vector<double>(a.support_W.size()));
-      unmeasured.push_back(&series->p);
-    }
-    std::vector<double*> out;
-    for (auto& [name, d] : distances) out.push_back(d.data());
-    MarginsOf(a.support_W, unmeasured, out);
-  }
-  for (const char* name : flagged) {
+  // The series flagged against the support polygon: their margin series, or their distances from
+  // ComputeSupport.
+  for (const char* name : kFlaggedSeries) {
     const ZmpSeries* series = a.FindZmp(name);
     if (series == nullptr) continue;
     append(FlagJumps(name, series->p, a.dt, spikes.max_speed_mps));
     if (a.feet.empty()) continue;
-    for (const auto* list : {&a.margins, &distances}) {
+    for (const NamedDistances* list : {static_cast<const NamedDistances*>(&a.margins), &distances}) {
       const auto d = std::find_if(list->begin(), list->end(), [&](const auto& m) { return m.first == name; });
       if (d != list->end()) append(FlagOutsideDistance(name, FlagCause::kOutsideSupport, d->second, 0.0));
     }
