@@ -29,7 +29,8 @@ target_link_libraries(zmpkit_core PRIVATE nlohmann_json::nlohmann_json)
 # GCC 12 at -O2 vectorises only loops whose trip count needs no remainder ("very cheap" cost
 # model), which leaves the filters' loops over samples scalar. The usual cost model vectorises
 # them across independent outputs; it never reorders a sum (no -ffast-math), so results are the
-# same to the bit.
+# same to the bit. -ffp-contract=off: the AVX-512 clones (vector_clones.h) have fused multiply-add,
+# and contracting a * b + c there would give other bits than the baseline and AVX2 copies.
 set_source_files_properties(butterworth.cpp savitzky_golay.cpp filters.cpp metrics.cpp sincos.cpp kinematics_lanes.cpp motion.cpp reference_zmp.cpp
   actual_zmp.cpp polygon.cpp support.cpp spikes.cpp comparisons.cpp
   TARGET_DIRECTORY zmpkit_core PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic;-ffp-contract=off>")

@@ -1,10 +1,13 @@
 #pragma once
 // lib/analysis only. The build targets baseline x86-64 (SSE2: two doubles per vector register).
 // The hot loops that the compiler vectorises across independent samples or rows are also compiled
-// for AVX2 (four doubles), and the loader picks that copy where the CPU has it. Each vector lane
-// does the same IEEE operations in the same order either way, and AVX2 alone enables no fused
-// multiply-add, so both copies give the same results to the bit. GCC only: Clang (14) does not
-// clone function templates, and builds the baseline copy alone.
+// for AVX2 (four doubles) and for x86-64-v4 (AVX-512: the same four-double vectors, with 32 vector
+// registers instead of 16, which the kinematics' passes fill), and the loader picks the best copy
+// the CPU has. Each vector lane does the same IEEE operations in the same order in every copy: the
+// AVX2 copy has no fused multiply-add, and lib/analysis' numeric files are built with
+// -ffp-contract=off so that the AVX-512 copy, which has one, does not contract either
+// (lib/analysis/CMakeLists.txt); so all copies give the same results to the bit. GCC only: Clang
+// (14) does not clone function templates, and builds the baseline copy alone.
 
 #include <cstddef>
 #include <cstring>
