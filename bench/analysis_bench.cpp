@@ -71,19 +71,24 @@ std::optional<zmpkit::Trial> MakeTrial(const std::shared_ptr<const zmpkit::Robot
   return builder.Build(sink);
 }
 
-void BenchAnalyze(benchmark::State& state, const std::filesystem::path& path) {
+// The bench trial for the model at `path`: 60 s at 1 kHz; nullopt (and the state told why) when the
+// model or the trial cannot be made.
+std::optional<zmpkit::Trial> BenchTrial(benchmark::State& state, const std::filesystem::path& path) {
   zmpkit::CollectingSink sink;
   std::optional<zmpkit::RobotModel> model = zmpkit::LoadRobotModel(path, {}, sink);
   if (!model) {
     state.SkipWithError(("cannot load " + path.string() + " (a fresh clone has no ../shared)").c_str());
-    return;
+    return std::nullopt;
   }
   const auto shared = std::make_shared<const zmpkit::RobotModel>(std::move(*model));
-  const std::optional<zmpkit::Trial> trial = MakeTrial(shared, 60.0, 1000.0);
-  if (!trial) {
-    state.SkipWithError("cannot build the trial");
-    return;
-  }
+  std::optional<zmpkit::Trial> trial = MakeTrial(shared, 60.0, 1000.0);
+  if (!trial) state.SkipWithError("cannot build the trial");
+  return trial;
+}
+
+void BenchAnalyze(benchmark::State& state, const std::filesystem::path& path) {
+  const std::optional<zmpkit::Trial> trial = BenchTrial(state, path);
+  if (!trial) return;
   std::size_t flags = 0;
   for (auto _ : state) {
     zmpkit::CollectingSink analysis_sink;
@@ -96,7 +101,7 @@ void BenchAnalyze(benchmark::State& state, const std::filesystem::path& path) {
     benchmark::DoNotOptimize(analysis->comparisons.data());
   }
   state.counters["samples"] = static_cast<double>(trial->size());
-  state.counters["dof"] = static_cast<double>(shared->nq());
+  state.counters["dof"] = static_cast<double>(trial->model()->nq());
   state.counters["flags"] = static_cast<double>(flags);
   state.counters["samples/s"] =
       benchmark::Counter(static_cast<double>(state.iterations() * trial->size()), benchmark::Counter::kIsRate);
@@ -105,18 +110,9 @@ void BenchAnalyze(benchmark::State& state, const std::filesystem::path& path) {
 // The first stage of the analysis alone (the joints' and base's rates, the kinematics over the log,
 // the momenta, the feet's poses), to read its share of BenchAnalyze in the same run.
 void BenchTrialMotion(benchmark::State& state, const std::filesystem::path& path) {
+  const std::optional<zmpkit::Trial> trial = BenchTrial(state, path);
+  if (!trial) return;
   zmpkit::CollectingSink sink;
-  std::optional<zmpkit::RobotModel> model = zmpkit::LoadRobotModel(path, {}, sink);
-  if (!model) {
-    state.SkipWithError(("cannot load " + path.string() + " (a fresh clone has no ../shared)").c_str());
-    return;
-  }
-  const auto shared = std::make_shared<const zmpkit::RobotModel>(std::move(*model));
-  const std::optional<zmpkit::Trial> trial = MakeTrial(shared, 60.0, 1000.0);
-  if (!trial) {
-    state.SkipWithError("cannot build the trial");
-    return;
-  }
   const zmpkit::AnalysisOptions options;
   const zmpkit::Differentiator differentiator(options.derivatives, trial->time().t[1] - trial->time().t[0]);
   for (auto _ : state) {
