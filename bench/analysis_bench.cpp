@@ -3,6 +3,7 @@
 // support polygons, margins, flags, the threshold sweep and every comparison. Target (issue #5):
 // a 60 s, 1 kHz trial of the 29-DOF SampleRobot in ≤ 0.1 s on one core. Run:
 //   build/release/bench/analysis_bench --benchmark_counters_tabular=true
+// BenchTrialMotion times the first stage alone (ComputeTrialMotion), to read its share in the same run.
 // The SampleRobot comes from ../shared/data beside the checkout; without it the case is skipped.
 
 #include <cmath>

@@ -20,6 +20,12 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// correlates well with anything.
 constexpr std::size_t kMinLagPairs = 10;
 
+/// The mean of two disjoint sets of samples from theirs: m1 + (m2 − m1) n2 / (n1 + n2), which keeps
+/// a constant exact (m2 − m1 is then 0). @pre n1 + n2 > 0
+double MergedMean(double mean, double count, double other_mean, double other_count) {
+  return mean + (other_mean - mean) * (other_count / (count + other_count));
+}
+
 /// Running error statistics of one set of samples: Welford's update keeps the standard deviation
 /// accurate when the bias is much larger than the spread (an offset between two ZMPs of a few
 /// centimetres).
@@ -56,7 +62,7 @@ struct RunningError {
     const double total = count + other.count;
     const double delta = other.mean - mean;
     sum_sq += other.sum_sq;
-    mean += delta * (other.count / total);
+    mean = MergedMean(mean, count, other.mean, other.count);
     m2 += other.m2 + delta * delta * (count * other.count / total);
     if (other.max_abs > max_abs || (other.max_abs == max_abs && other.max_abs_time_s < max_abs_time_s)) {
       max_abs = other.max_abs;
@@ -79,7 +85,7 @@ struct RunningError {
 };
 
 /// How many running statistics one comparison keeps: sample i goes into stripe i mod kStripes, and
-/// the stripes merge at the end (FinishStripes). Each update waits on the last one of its own
+/// the stripes merge at the end (MergeStripes). Each update waits on the last one of its own
 /// stripe only (a division in Welford's chain), so the stripes' updates overlap instead of
 /// waiting on each other. Every form below stripes by the sample's index, so a masked comparison
 /// and the same samples in a group give the same bits.
@@ -163,19 +169,17 @@ struct PairMeans {
   std::size_t pairs{0};
 };
 
-/// Two running means of disjoint samples as one: m = m1 + (m2 − m1) n2 / (n1 + n2), which keeps a
-/// constant exact (m2 − m1 is then 0).
+/// Two running means of disjoint samples as one (MergedMean).
 ZMPKIT_LANES_INLINE void MergeMeans(PairMeans& into, const PairMeans& other) {
   if (other.pairs == 0) return;
   if (into.pairs == 0) {
     into = other;
     return;
   }
-  const std::size_t pairs = into.pairs + other.pairs;
-  const double share = static_cast<double>(other.pairs) / static_cast<double>(pairs);
-  into.mean_a += (other.mean_a - into.mean_a) * share;
-  into.mean_b += (other.mean_b - into.mean_b) * share;
-  into.pairs = pairs;
+  const auto n = static_cast<double>(into.pairs), other_n = static_cast<double>(other.pairs);
+  into.mean_a = MergedMean(into.mean_a, n, other.mean_a, other_n);
+  into.mean_b = MergedMean(into.mean_b, n, other.mean_b, other_n);
+  into.pairs += other.pairs;
 }
 
 /// The means of the pairs (a[i], b[i − shift]) with both inside and finite, i in [first, end).

@@ -10,6 +10,7 @@
 
 #include "analysis/kinematics_lanes.h"
 #include "analysis/sincos.h"
+#include "analysis/vector_clones.h"
 #include "zmpkit/core/assert.h"
 #include "zmpkit/core/frames.h"
 #include "zmpkit/model/kinematics.h"
@@ -107,16 +108,11 @@ std::optional<BaseSeries> ReadBase(const Trial& trial, const RobotModel& model, 
   return base;
 }
 
-// Hints to bring `count` values from p on into the cache, a line (8 doubles) at a time: the next
-// block of a row while this one is being copied (the block copies below walk dozens of rows side
-// by side, more streams than the hardware prefetcher follows). Past a row's end: harmless.
-void PrefetchValues(const double* p, Eigen::Index count) {
-  for (Eigen::Index i = 0; i < count; i += 8) __builtin_prefetch(p + i);
-}
-
 // rows(j, k) = columns(component[j], k) for the components' rows and the columns' samples:
 // sample-major values one series per row. A block of samples at a time, so that both sides are
-// read and written in stretches.
+// read and written in stretches, the next stretch of each row asked for ahead (PrefetchRange: the
+// block copies here walk dozens of rows side by side, more streams than the hardware prefetcher
+// follows).
 void CopyTransposed(const Eigen::MatrixXd& columns, std::span<const int> component, SeriesRows& rows) {
   constexpr Eigen::Index kBlock = 64;
   const auto count = static_cast<Eigen::Index>(component.size());
@@ -124,7 +120,7 @@ void CopyTransposed(const Eigen::MatrixXd& columns, std::span<const int> compone
     const Eigen::Index end = std::min(first + kBlock, columns.cols());
     for (Eigen::Index j = 0; j < count; ++j) {
       const Eigen::Index c = component[static_cast<std::size_t>(j)];
-      PrefetchValues(&rows(j, 0) + end, kBlock);
+      PrefetchRange(&rows(j, 0) + end, static_cast<std::size_t>(kBlock));
       for (Eigen::Index k = first; k < end; ++k) rows(j, k) = columns(c, k);
     }
   }
@@ -162,7 +158,7 @@ class MotionRows {
   template <typename Block>
   void Store(Eigen::Index K, Eigen::Index count, const Block& block) {
     for (std::size_t r = 0; r < row_.size(); ++r) {
-      PrefetchValues(row_[r] + K + count, count);  // the next block's
+      PrefetchRange(row_[r] + K + count, static_cast<std::size_t>(count));  // the next block's
       std::copy_n(block.row(static_cast<Eigen::Index>(r)).data(), count, row_[r] + K);
     }
   }
@@ -418,7 +414,8 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
     // block, which stay in cache, rather than 2 nq rows of the trial, which the prefetcher cannot
     // follow all at once (each a stream of its own).
     for (Eigen::Index r = 0; r < 2 * nq; ++r) {
-      PrefetchValues(rates.row(r).data() + first + count, kBlockSamples);  // the next block's
+      // The next block's.
+      PrefetchRange(rates.row(r).data() + first + count, static_cast<std::size_t>(kBlockSamples));
       rate_block.row(r).head(count) = rates.row(r).segment(first, count);
     }
     // A sample is known when its coordinates and base pose are all finite: x − x is 0 for a finite
@@ -437,7 +434,6 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
     }
     for (Eigen::Index j = 0; j < count; ++j) known[static_cast<std::size_t>(j)] = finite_test(j) == 0.0;
     for (Eigen::Index j = 0; j < count; j += KinematicsLanes::kLanes) {
-      // (No rows without joints: no pointer into them either.)
       lanes.Compute(rows_at(q_block, j), rows_at(cos_block, j), rows_at(sin_block, j), rows_at(rate_block, j),
                     rows_at(base_block, j), LaneRowsOut{out_block.data() + j, static_cast<std::size_t>(kBlockSamples)});
     }

@@ -65,13 +65,20 @@ ZMPKIT_LANES_INLINE void StoreLanes(const Double4& v, double* p, std::size_t cou
   for (std::size_t l = 0; l < count; ++l) p[l] = v[l];
 }
 
-/// How far ahead of the values in hand PrefetchAhead asks for a row: 8 iterations of four.
+/// How far ahead of the values in hand PrefetchAhead asks for a row: 32 doubles, four cache lines
+/// (eight iterations of a loop taking four samples at a time).
 inline constexpr std::size_t kPrefetchValues = 32;
 
 /// A hint to bring the row's values kPrefetchValues past p into the cache (one cache line): for the
 /// loops that walk more rows side by side than the hardware prefetcher follows, each row a stream
 /// of its own. A hint past the end of a row is harmless (a prefetch never faults).
 ZMPKIT_LANES_INLINE void PrefetchAhead(const double* p) { __builtin_prefetch(p + kPrefetchValues); }
+
+/// The same hint for the `count` values from p on, a cache line (8 doubles) at a time: the next
+/// block of a row while a loop copies this one.
+inline void PrefetchRange(const double* p, std::size_t count) {
+  for (std::size_t i = 0; i < count; i += 8) __builtin_prefetch(p + i);
+}
 
 /// known &= the lanes of v that hold a finite value (x − x is NaN for NaN and ±∞): what stays known
 /// once v takes part.
