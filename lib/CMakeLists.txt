@@ -40,6 +40,10 @@ target_sources(zmpkit_core PRIVATE
   model/urdf/console_capture.cpp
   model/urdf/sole_support.cpp
   model/urdf/xml_support.cpp
+  # model/: Choreonoid .body (yaml-cpp, linked by io/)
+  model/choreonoid_body_loader.cpp
+  model/choreonoid/elements.cpp
+  model/choreonoid/yaml_values.cpp
 )
 
 target_include_directories(zmpkit_core PUBLIC

@@ -33,6 +33,9 @@ add_dependencies(cli_test zmpkit_cli)
 # VRML loader tests
 zmpkit_add_test(vrml_loader_test SOURCES model/vrml_loader_test.cpp)
 
+# Choreonoid .body loader tests
+zmpkit_add_test(choreonoid_body_loader_test SOURCES model/choreonoid_body_loader_test.cpp)
+
 # URDF / MJCF loader tests and the MuJoCo kinematics oracle
 zmpkit_add_test(urdf_loader_test SOURCES model/urdf_loader_test.cpp LIBS console_bridge::console_bridge)
 zmpkit_add_test(mjcf_loader_test SOURCES model/mjcf_loader_test.cpp LIBS mujoco::mujoco)

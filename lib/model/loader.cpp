@@ -13,6 +13,7 @@ std::string_view ToString(ModelFormat format) {
     case ModelFormat::kVrml: return "vrml";
     case ModelFormat::kUrdf: return "urdf";
     case ModelFormat::kMjcf: return "mjcf";
+    case ModelFormat::kChoreonoidBody: return "choreonoid-body";
   }
   return "vrml";
 }
@@ -45,6 +46,23 @@ std::string FirstXmlElement(const std::string& head) {
   return {};
 }
 
+// A Choreonoid body file's head: a `format: ChoreonoidBody` line (YAML, at the top level).
+bool IsChoreonoidBodyHead(const std::string& head) {
+  std::size_t pos = 0;
+  while ((pos = head.find("format", pos)) != std::string::npos) {
+    const bool line_start = pos == 0 || head[pos - 1] == '\n';
+    std::size_t at = pos + 6;
+    pos = at;
+    if (!line_start) continue;
+    while (at < head.size() && head[at] == ' ') ++at;
+    if (at >= head.size() || head[at] != ':') continue;
+    ++at;
+    while (at < head.size() && (head[at] == ' ' || head[at] == '"' || head[at] == '\'')) ++at;
+    if (head.compare(at, 14, "ChoreonoidBody") == 0) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::optional<ModelFormat> DetectModelFormat(const std::filesystem::path& path, DiagnosticSink& sink) {
@@ -62,6 +80,7 @@ std::optional<ModelFormat> DetectModelFormat(const std::filesystem::path& path, 
   const std::string root = FirstXmlElement(head);
   if (root == "robot") return ModelFormat::kUrdf;
   if (root == "mujoco") return ModelFormat::kMjcf;
+  if (IsChoreonoidBodyHead(head)) return ModelFormat::kChoreonoidBody;
 
   // Then by extension, so a file with a damaged head still reaches its loader, which says what
   // is wrong with it far better than "unknown format".
@@ -69,10 +88,12 @@ std::optional<ModelFormat> DetectModelFormat(const std::filesystem::path& path, 
   if (extension == ".wrl" || extension == ".vrml") return ModelFormat::kVrml;
   if (extension == ".urdf") return ModelFormat::kUrdf;
   if (extension == ".xml" || extension == ".mjcf") return ModelFormat::kMjcf;
+  if (extension == ".body") return ModelFormat::kChoreonoidBody;
 
   sink.Error(path.string(), 1, 1,
              fmt::format("cannot tell the model format: expected a '#VRML V2.0' header, a <robot> "
-                         "(URDF) or <mujoco> (MJCF) root element, or a .wrl/.urdf/.xml extension"));
+                         "(URDF) or <mujoco> (MJCF) root element, 'format: ChoreonoidBody', or a "
+                         ".wrl/.urdf/.xml/.body extension"));
   return std::nullopt;
 }
 
@@ -84,6 +105,7 @@ std::optional<RobotModel> LoadRobotModel(const std::filesystem::path& path, cons
     case ModelFormat::kVrml: return LoadVrmlModel(path, options, sink);
     case ModelFormat::kUrdf: return LoadUrdfModel(path, options, sink);
     case ModelFormat::kMjcf: return LoadMjcfModel(path, options, sink);
+    case ModelFormat::kChoreonoidBody: return LoadChoreonoidBodyModel(path, options, sink);
   }
   return std::nullopt;
 }

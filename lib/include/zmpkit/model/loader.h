@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Loading a robot model from a file. The format is chosen by content first (a `#VRML` first
-/// line, a `<robot>` or `<mujoco>` root element), then by extension.
+/// line, a `<robot>` or `<mujoco>` root element, `format: ChoreonoidBody`), then by extension.
 
 #include <filesystem>
 #include <optional>
@@ -14,7 +14,7 @@
 
 namespace zmpkit {
 
-enum class ModelFormat { kVrml, kUrdf, kMjcf };
+enum class ModelFormat { kVrml, kUrdf, kMjcf, kChoreonoidBody };
 
 std::string_view ToString(ModelFormat format);
 
@@ -42,5 +42,8 @@ std::optional<RobotModel> LoadUrdfModel(const std::filesystem::path& path,
                                         const ModelLoadOptions& options, DiagnosticSink& sink);
 std::optional<RobotModel> LoadMjcfModel(const std::filesystem::path& path,
                                         const ModelLoadOptions& options, DiagnosticSink& sink);
+/// Choreonoid `.body` (YAML). q follows the jointIds, then file order for joints without one.
+std::optional<RobotModel> LoadChoreonoidBodyModel(const std::filesystem::path& path,
+                                                  const ModelLoadOptions& options, DiagnosticSink& sink);
 
 }  // namespace zmpkit
