@@ -257,5 +257,124 @@ TEST_F(Sr1AgainstSampleRobot, AnkleForceSensorsAndSoles) {
   }
 }
 
+// ---------------------------------------------------------------------------------------------
+// Hand-written fixtures
+
+const Link& LinkNamed(const RobotModel& model, const std::string& name) {
+  const int i = model.FindLink(name);
+  EXPECT_GE(i, 0) << name;
+  return model.links[static_cast<std::size_t>(std::max(i, 0))];
+}
+
+TEST(ChoreonoidBodyLoader, DetectsTheFormatByContentAndExtension) {
+  CollectingSink sink;
+  EXPECT_EQ(DetectModelFormat(testing::TestData("models/body/axes.body"), sink), ModelFormat::kChoreonoidBody);
+  EXPECT_EQ(ToString(ModelFormat::kChoreonoidBody), "choreonoid-body");
+}
+
+TEST(ChoreonoidBodyLoader, AxisFormsAndJointOrder) {
+  const Loaded loaded = LoadFixture("axes.body");
+  ASSERT_TRUE(loaded.model) << loaded.Log();
+  const RobotModel& model = *loaded.model;
+  EXPECT_EQ(CheckModelInvariants(model), "");
+  // Parents first although TIP is written before its parent MIDDLE.
+  ASSERT_EQ(model.links.size(), 4u);
+  EXPECT_EQ(model.links[0].name, "BASE");
+  EXPECT_EQ(model.links[1].name, "MIDDLE");
+  EXPECT_EQ(model.links[2].name, "TIP");
+  EXPECT_EQ(model.links[3].name, "SIDE");
+  // q: jointId 0, jointId 1, then the joint without an id (with a warning saying so).
+  EXPECT_EQ(model.CoordinateNames(), (std::vector<std::string>{"SIDE", "MIDDLE", "TIP"}));
+  EXPECT_EQ(LinkNamed(model, "SIDE").joint.type, JointType::kPrismatic);  // `slide`
+  EXPECT_LT((LinkNamed(model, "SIDE").joint.axis_J - Eigen::Vector3d::UnitX()).norm(), 1e-15);  // `x`
+  EXPECT_LT((LinkNamed(model, "MIDDLE").joint.axis_J + Eigen::Vector3d::UnitY()).norm(), 1e-15);  // `-Y`
+  EXPECT_LT((LinkNamed(model, "TIP").joint.axis_J - Eigen::Vector3d(0, 0.6, 0.8)).norm(), 1e-15);  // [0, 3, 4]
+  bool normalised = false, unnumbered = false;
+  for (const Diagnostic& d : loaded.sink.diagnostics()) {
+    normalised = normalised || (d.severity == Severity::kWarning && d.line == 12 &&
+                                d.message.find("has length 5; normalised") != std::string::npos);
+    unnumbered = unnumbered || (d.severity == Severity::kWarning && d.message.find("without a jointId (TIP)") != std::string::npos);
+  }
+  EXPECT_TRUE(normalised) << loaded.Log();
+  EXPECT_TRUE(unnumbered) << loaded.Log();
+}
+
+TEST(ChoreonoidBodyLoader, DegreesAndRadiansGiveTheSamePose) {
+  const Loaded degrees = LoadFixture("degrees.body");
+  const Loaded radians = LoadFixture("radians.body");
+  ASSERT_TRUE(degrees.model) << degrees.Log();
+  ASSERT_TRUE(radians.model) << radians.Log();
+  const Joint& a = LinkNamed(*degrees.model, "ARM").joint;
+  const Joint& b = LinkNamed(*radians.model, "ARM").joint;
+  EXPECT_TRUE(a.X_PJ.isApprox(b.X_PJ, 1e-12));
+  const double deg = std::numbers::pi / 180;
+  // A list of rotations composes left to right, a list of translations sums.
+  const Eigen::Matrix3d R = AxisAngleToRotation(Eigen::Vector3d::UnitZ(), 90 * deg) *
+                            AxisAngleToRotation(Eigen::Vector3d::UnitX(), 30 * deg);
+  EXPECT_TRUE(a.X_PJ.R.isApprox(R, 1e-12));
+  EXPECT_TRUE(a.X_PJ.p.isApprox(Eigen::Vector3d(0.1, 0.2, 0), 1e-15));
+  EXPECT_NEAR(a.lower, -45 * deg, 1e-15);
+  EXPECT_NEAR(a.upper, 120 * deg, 1e-15);
+  EXPECT_NEAR(b.lower, a.lower, 1e-15);
+  EXPECT_NEAR(b.upper, a.upper, 1e-15);
+  EXPECT_NEAR(a.velocity_limit, std::numbers::pi, 1e-15);
+  EXPECT_NEAR(b.velocity_limit, std::numbers::pi, 1e-15);
+  EXPECT_FALSE(degrees.model->floating_base());  // the root's jointType: fixed
+}
+
+TEST(ChoreonoidBodyLoader, RigidBodiesCombineWithTheLinksOwnMass) {
+  const Loaded loaded = LoadFixture("rigid_bodies.body");
+  ASSERT_TRUE(loaded.model) << loaded.Log();
+  const Link& body = loaded.model->links[0];
+  // RigidBody: 2 kg, CoM (0, 0.1, 0) under Transform {p (0, 0, 0.1), Rx(90°)} -> (0, 0, 0.2) in the
+  // link; its inertia diag(1, 2, 3) turned by Rx(90°) -> diag(1, 3, 2). The link's own 1 kg at 0.
+  // Total 3 kg at z = 0.4/3; parallel axis: + 2 (0.2/3)² + 1 (0.4/3)² = 0.24/9 about x and y.
+  EXPECT_NEAR(body.mass, 3.0, 1e-15);
+  EXPECT_LT((body.p_LLcom - Eigen::Vector3d(0, 0, 0.4 / 3)).norm(), 1e-15);
+  Eigen::Matrix3d I = Eigen::Vector3d(1 + 0.24 / 9, 3 + 0.24 / 9, 2).asDiagonal();
+  EXPECT_LT((body.I_Lcom_L - I).cwiseAbs().maxCoeff(), 1e-14) << body.I_Lcom_L;
+  // The box under the RigidBody takes the same transform.
+  ASSERT_EQ(body.visuals.size(), 1u);
+  EXPECT_EQ(body.visuals[0].kind, VisualShape::Kind::kBox);
+  EXPECT_TRUE(body.visuals[0].X_LG.p.isApprox(Eigen::Vector3d(0, 0, 0.1), 1e-15));
+  // ForceSensor: its own translation after the Transform's: (0.1, 0, 0) + Rz(90°) (0, 0, -0.05).
+  const Sensor* fs = loaded.model->FindSensor("fs");
+  ASSERT_NE(fs, nullptr);
+  EXPECT_EQ(fs->type, Sensor::Type::kForceTorque);
+  EXPECT_EQ(fs->id, 3);
+  EXPECT_LT((fs->X_LS.p - Eigen::Vector3d(0.1, 0, -0.05)).norm(), 1e-15);
+  EXPECT_TRUE(fs->X_LS.R.isApprox(AxisAngleToRotation(Eigen::Vector3d::UnitZ(), std::numbers::pi / 2), 1e-15));
+}
+
+struct BadInput {
+  const char* file;
+  int line;
+  const char* message;  // a part of the error's message
+};
+
+class ChoreonoidBodyBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(ChoreonoidBodyBadInput, FailsWithTheLineAndWhatIsExpected) {
+  const Loaded loaded = LoadFixture(GetParam().file);
+  EXPECT_FALSE(loaded.model);
+  const Diagnostic* error = loaded.FirstError();
+  ASSERT_NE(error, nullptr) << loaded.Log();
+  EXPECT_EQ(error->line, GetParam().line) << Format(*error);
+  EXPECT_NE(error->message.find(GetParam().message), std::string::npos) << Format(*error);
+  EXPECT_NE(error->path.find(GetParam().file), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fixtures, ChoreonoidBodyBadInput,
+    ::testing::Values(BadInput{"unknown_parent.body", 7, "parent 'BAES' of link 'ARM' is not a link of this file"},
+                      BadInput{"bad_joint_type.body", 8, "jointType \"hinge\" of link 'ARM'; expected revolute"},
+                      BadInput{"negative_mass.body", 10, "mass -1.5 kg of link 'ARM' is negative"},
+                      BadInput{"non_numeric_translation.body", 9, "'translation' is \"zero\", expected a finite number"},
+                      BadInput{"truncated.body", 7, "not valid YAML"}),
+    [](const ::testing::TestParamInfo<BadInput>& param_info) {
+      std::string name = param_info.param.file;
+      return name.substr(0, name.find('.'));
+    });
+
 }  // namespace
 }  // namespace zmpkit
