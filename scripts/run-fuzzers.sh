@@ -12,6 +12,9 @@ cd "$(dirname "$0")/.."
 seconds=${1:-25}
 build=${ZMPKIT_FUZZ_BUILD:-build-fuzz}
 formats=(hrpsys_seqplay hrpsys_datalogger delimited zmpkit_csv openhrp_log grxui_csv)
+# model-file targets (tests/fuzz/fuzz_model.cpp), seeded with tests/fuzz/seeds/model_<format>
+# and that format's hand-written models in tests/data/models/<format>
+model_formats=(body)
 
 command -v clang++ >/dev/null || { echo "fuzz: clang++ not found (scripts/setup.sh installs clang)" >&2; exit 1; }
 CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -21,17 +24,18 @@ cmake --build "$build" -j2 --target fuzzers
 
 mkdir -p "$build/artifacts"
 failed=()
-for format in "${formats[@]}"; do
-  target=fuzz_$format
-  corpus="$build/corpus/$target"  # grows across runs; the first directory is where libFuzzer writes
+run_target() {  # target, then its seed directories
+  local target=$1
+  shift
+  local corpus="$build/corpus/$target"  # grows across runs; the first directory is where libFuzzer writes
   mkdir -p "$corpus"
-  log="$build/$target.log"
+  local log="$build/$target.log"
   echo "fuzz: $target for ${seconds}s"
-  status=0
+  local status=0
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     "$build/tests/fuzz/$target" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" \
-    "$corpus" "tests/fuzz/seeds/$format" tests/data/io/broken >"$log" 2>&1 || status=$?
+    "$corpus" "$@" >"$log" 2>&1 || status=$?
   grep -E '^(#[0-9]+ *DONE|stat::number_of_executed_units|stat::peak_rss_mb)' "$log" | tr '\n' ' ' || true
   echo
   if [ "$status" -ne 0 ]; then
@@ -39,9 +43,15 @@ for format in "${formats[@]}"; do
     grep -m1 -A30 -E 'ERROR: |runtime error|==ERROR|deadly signal|Timeout|terminate called' "$log" >&2 || tail -30 "$log" >&2
     failed+=("$target")
   fi
+}
+for format in "${formats[@]}"; do
+  run_target "fuzz_$format" "tests/fuzz/seeds/$format" tests/data/io/broken
+done
+for format in "${model_formats[@]}"; do
+  run_target "fuzz_model_$format" "tests/fuzz/seeds/model_$format" "tests/data/models/$format"
 done
 if [ ${#failed[@]} -gt 0 ]; then
   echo "fuzz: ${#failed[@]} target(s) failed: ${failed[*]}" >&2
   exit 1
 fi
-echo "fuzz: all ${#formats[@]} targets ran ${seconds}s each without a crash or sanitizer report"
+echo "fuzz: all $((${#formats[@]} + ${#model_formats[@]})) targets ran ${seconds}s each without a crash or sanitizer report"

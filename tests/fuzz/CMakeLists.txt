@@ -1,4 +1,4 @@
-# libFuzzer targets, one per text importer (clang only: CC=clang CXX=clang++
+# libFuzzer targets, one per text importer and per model format (clang only: CC=clang CXX=clang++
 # -DZMPKIT_BUILD_FUZZERS=ON; libFuzzer comes with Debian's libclang-rt-14-dev). zmpkit_core is
 # built with clang's coverage instrumentation (-fsanitize=fuzzer-no-link) so that libFuzzer sees
 # the importers' branches, not only the harness's. scripts/run-fuzzers.sh configures a build
@@ -26,5 +26,19 @@ foreach(entry IN LISTS zmpkit_fuzzers)
   target_link_options(fuzz_${format} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(fuzz_${format} PRIVATE zmpkit::core zmpkit_build_flags)
   list(APPEND zmpkit_fuzz_targets fuzz_${format})
+endforeach()
+# Model files: format -> the file name the input is written to (fuzz_model.cpp, LoadRobotModel)
+set(zmpkit_model_fuzzers
+  "body|robot.body")
+foreach(entry IN LISTS zmpkit_model_fuzzers)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 format)
+  list(GET parts 1 file)
+  add_executable(fuzz_model_${format} fuzz_model.cpp)
+  target_compile_definitions(fuzz_model_${format} PRIVATE ZMPKIT_FUZZ_FILE="${file}")
+  target_compile_options(fuzz_model_${format} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_model_${format} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_model_${format} PRIVATE zmpkit::core zmpkit_build_flags)
+  list(APPEND zmpkit_fuzz_targets fuzz_model_${format})
 endforeach()
 add_custom_target(fuzzers DEPENDS ${zmpkit_fuzz_targets})
