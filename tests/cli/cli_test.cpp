@@ -68,6 +68,18 @@ TEST(CliTest, ModelInfoDescribesTheSampleRobot) {
   EXPECT_NE(run.out.find("soles (2"), std::string::npos);
 }
 
+TEST(CliTest, ModelInfoReadsChoreonoidSr1Body) {
+  ZMPKIT_SHARED_DATA_OR_SKIP(body, "choreonoid-sr1/SR1.body");
+  const CliRun run = RunCli("model info --json " + body.string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json info = nlohmann::json::parse(run.out);
+  EXPECT_EQ(info["format"], "choreonoid-body");
+  EXPECT_EQ(info["dof"], 29);
+  EXPECT_NEAR(info["total_mass"].get<double>(), 130.8, 1e-9);
+  EXPECT_EQ(info["soles"].size(), 2u);
+  EXPECT_EQ(info["joints"][0]["name"], "RLEG_HIP_R");  // jointId 0
+}
+
 TEST(CliTest, ModelInfoJsonIsConsistent) {
   const CliRun run = RunCli("model info --json " + kSampleRobot);
   ASSERT_EQ(run.exit_code, 0) << run.err;

@@ -346,6 +346,16 @@ TEST(ChoreonoidBodyLoader, RigidBodiesCombineWithTheLinksOwnMass) {
   EXPECT_TRUE(fs->X_LS.R.isApprox(AxisAngleToRotation(Eigen::Vector3d::UnitZ(), std::numbers::pi / 2), 1e-15));
 }
 
+TEST(ChoreonoidBodyLoader, ModelFileWrapperLoadsTheFileItNames) {
+  const Loaded loaded = LoadFixture("model_file.body");
+  ASSERT_TRUE(loaded.model) << loaded.Log();
+  EXPECT_EQ(loaded.model->name, "Axes");
+  const Loaded loop = LoadFixture("model_file_loop.body");
+  EXPECT_FALSE(loop.model);
+  ASSERT_NE(loop.FirstError(), nullptr);
+  EXPECT_NE(loop.FirstError()->message.find("chains more than"), std::string::npos) << loop.Log();
+}
+
 struct BadInput {
   const char* file;
   int line;
