@@ -116,6 +116,11 @@ class BodyBuilder {
     if (!text) return std::nullopt;
     std::filesystem::path target(*text);
     if (target.is_relative()) target = path_.parent_path() / target;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(target, ec)) {
+      reader_.Error(model_file, fmt::format("'modelFile' names '{}', which is not a readable file", target.string()));
+      return std::nullopt;
+    }
     if (depth >= kMaxModelFileDepth) {
       reader_.Error(model_file, fmt::format("'modelFile' chains more than {} files deep (a loop?)", kMaxModelFileDepth));
       return std::nullopt;
