@@ -3,6 +3,10 @@
 
 # tinyxml2 (libtinyxml2-dev) gives the URDF/MJCF loaders line numbers and the rsdf sole reader.
 find_package(tinyxml2 CONFIG REQUIRED)
+# Lua 5.4 (liblua5.4-dev) runs RBDL Lua models in a sandbox. GLOBAL: the loader's tests run the
+# same files in a Lua state of their own for an independent reading.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(lua REQUIRED IMPORTED_TARGET GLOBAL lua5.4)
 
 add_library(zmpkit_core)
 add_library(zmpkit::core ALIAS zmpkit_core)
@@ -40,6 +44,9 @@ target_sources(zmpkit_core PRIVATE
   model/urdf/console_capture.cpp
   model/urdf/sole_support.cpp
   model/urdf/xml_support.cpp
+  # model/: RBDL Lua models (Lua 5.4 in a sandbox)
+  model/rbdl_lua_loader.cpp
+  model/lua/sandbox.cpp
 )
 
 target_include_directories(zmpkit_core PUBLIC
@@ -48,7 +55,7 @@ target_include_directories(zmpkit_core PUBLIC
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(zmpkit_core
   PUBLIC Eigen3::Eigen fmt::fmt zmpkit_build_flags
-  PRIVATE mujoco::mujoco urdfdom::urdfdom_model tinyxml2::tinyxml2)
+  PRIVATE mujoco::mujoco urdfdom::urdfdom_model tinyxml2::tinyxml2 PkgConfig::lua)
 add_subdirectory(io)  # importers, manifests, export (lib/io/CMakeLists.txt)
 add_subdirectory(analysis)  # ZMPs, filters, contact, support polygons, metrics (lib/analysis/CMakeLists.txt)
 add_subdirectory(render)  # zmpkit::render: the figure set and the cairo renderer (lib/render/CMakeLists.txt)

@@ -13,6 +13,7 @@ std::string_view ToString(ModelFormat format) {
     case ModelFormat::kVrml: return "vrml";
     case ModelFormat::kUrdf: return "urdf";
     case ModelFormat::kMjcf: return "mjcf";
+    case ModelFormat::kRbdlLua: return "rbdl-lua";
   }
   return "vrml";
 }
@@ -69,10 +70,11 @@ std::optional<ModelFormat> DetectModelFormat(const std::filesystem::path& path, 
   if (extension == ".wrl" || extension == ".vrml") return ModelFormat::kVrml;
   if (extension == ".urdf") return ModelFormat::kUrdf;
   if (extension == ".xml" || extension == ".mjcf") return ModelFormat::kMjcf;
+  if (extension == ".lua") return ModelFormat::kRbdlLua;
 
   sink.Error(path.string(), 1, 1,
              fmt::format("cannot tell the model format: expected a '#VRML V2.0' header, a <robot> "
-                         "(URDF) or <mujoco> (MJCF) root element, or a .wrl/.urdf/.xml extension"));
+                         "(URDF) or <mujoco> (MJCF) root element, or a .wrl/.urdf/.xml/.lua extension"));
   return std::nullopt;
 }
 
@@ -84,6 +86,7 @@ std::optional<RobotModel> LoadRobotModel(const std::filesystem::path& path, cons
     case ModelFormat::kVrml: return LoadVrmlModel(path, options, sink);
     case ModelFormat::kUrdf: return LoadUrdfModel(path, options, sink);
     case ModelFormat::kMjcf: return LoadMjcfModel(path, options, sink);
+    case ModelFormat::kRbdlLua: return LoadRbdlLuaModel(path, options, sink);
   }
   return std::nullopt;
 }

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Loading a robot model from a file. The format is chosen by content first (a `#VRML` first
-/// line, a `<robot>` or `<mujoco>` root element), then by extension.
+/// line, a `<robot>` or `<mujoco>` root element), then by extension (`.lua`: an RBDL Lua model).
 
 #include <filesystem>
 #include <optional>
@@ -14,7 +14,7 @@
 
 namespace zmpkit {
 
-enum class ModelFormat { kVrml, kUrdf, kMjcf };
+enum class ModelFormat { kVrml, kUrdf, kMjcf, kRbdlLua };
 
 std::string_view ToString(ModelFormat format);
 
@@ -42,5 +42,8 @@ std::optional<RobotModel> LoadUrdfModel(const std::filesystem::path& path,
                                         const ModelLoadOptions& options, DiagnosticSink& sink);
 std::optional<RobotModel> LoadMjcfModel(const std::filesystem::path& path,
                                         const ModelLoadOptions& options, DiagnosticSink& sink);
+/// An RBDL Lua model (rbdl addons/luamodel), run by Lua 5.4 in a sandbox (see docs/formats.md).
+std::optional<RobotModel> LoadRbdlLuaModel(const std::filesystem::path& path,
+                                           const ModelLoadOptions& options, DiagnosticSink& sink);
 
 }  // namespace zmpkit

@@ -1,0 +1,3 @@
+-- The io library is not in the sandbox.
+local f = io.open("/etc/passwd")
+return { frames = {} }

@@ -1,0 +1,3 @@
+-- The os library is not in the sandbox.
+os.execute("touch /tmp/zmpkit_rbdl_lua_sandbox_escaped")
+return { frames = {} }

@@ -1,0 +1,3 @@
+-- require may load only modules beside the model.
+local x = require "../x"
+return x

@@ -1,0 +1,2 @@
+-- Returns nothing (RBDL reads what the file returns).
+local model = { frames = { { name = "a", parent = "ROOT" } } }
