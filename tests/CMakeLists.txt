@@ -38,6 +38,9 @@ zmpkit_add_test(urdf_loader_test SOURCES model/urdf_loader_test.cpp LIBS console
 zmpkit_add_test(mjcf_loader_test SOURCES model/mjcf_loader_test.cpp LIBS mujoco::mujoco)
 zmpkit_add_test(kinematics_oracle_test SOURCES model/kinematics_oracle_test.cpp LIBS mujoco::mujoco)
 
+# RBDL Lua loader tests (a plain Lua state reads the real model independently)
+zmpkit_add_test(rbdl_lua_loader_test SOURCES model/rbdl_lua_loader_test.cpp LIBS PkgConfig::lua)
+
 # Sample robot: VRML, URDF and MJCF twins agree
 zmpkit_add_test(sample_robot_twins_test SOURCES model/sample_robot_twins_test.cpp)
 
