@@ -1,4 +1,4 @@
-# libFuzzer targets, one per text importer (clang only: CC=clang CXX=clang++
+# libFuzzer targets, one per text importer and model format (clang only: CC=clang CXX=clang++
 # -DZMPKIT_BUILD_FUZZERS=ON; libFuzzer comes with Debian's libclang-rt-14-dev). zmpkit_core is
 # built with clang's coverage instrumentation (-fsanitize=fuzzer-no-link) so that libFuzzer sees
 # the importers' branches, not only the harness's. scripts/run-fuzzers.sh configures a build
@@ -26,5 +26,21 @@ foreach(entry IN LISTS zmpkit_fuzzers)
   target_link_options(fuzz_${format} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(fuzz_${format} PRIVATE zmpkit::core zmpkit_build_flags)
   list(APPEND zmpkit_fuzz_targets fuzz_${format})
+endforeach()
+# Model files, one target per extension: the input is written as model<ext> and loaded by
+# LoadRobotModel (fuzz_model.cpp). A fuzz build caps the Lua sandbox at 10 million instructions
+# (instead of 100 million) so that an endless loop costs a fraction of a second under ASan.
+target_compile_definitions(zmpkit_core PRIVATE ZMPKIT_LUA_INSTRUCTION_LIMIT=10000000)
+set(zmpkit_model_fuzzers "lua|.lua")
+foreach(entry IN LISTS zmpkit_model_fuzzers)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 extension)
+  add_executable(fuzz_model_${name} fuzz_model.cpp)
+  target_compile_definitions(fuzz_model_${name} PRIVATE ZMPKIT_FUZZ_MODEL_EXT="${extension}")
+  target_compile_options(fuzz_model_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_model_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_model_${name} PRIVATE zmpkit::core zmpkit_build_flags)
+  list(APPEND zmpkit_fuzz_targets fuzz_model_${name})
 endforeach()
 add_custom_target(fuzzers DEPENDS ${zmpkit_fuzz_targets})

@@ -49,9 +49,13 @@ struct LuaValue {
   std::string_view TypeName() const;
 };
 
+#ifndef ZMPKIT_LUA_INSTRUCTION_LIMIT
+#define ZMPKIT_LUA_INSTRUCTION_LIMIT 100000000  // fuzz builds set a tenth (tests/fuzz/CMakeLists.txt)
+#endif
+
 struct LuaSandboxLimits {
   std::size_t memory_bytes{128u << 20};          ///< everything the Lua state allocates
-  std::uint64_t instructions{100'000'000};       ///< Lua VM instructions, required files included
+  std::uint64_t instructions{ZMPKIT_LUA_INSTRUCTION_LIMIT};  ///< Lua VM instructions, required files included
   std::size_t file_bytes{16u << 20};             ///< each file the model runs
   std::size_t values{2'000'000};                 ///< values copied out of the result
   double pattern_cost{1e9};                      ///< (subject length + 1)^(quantifiers + 1) at most

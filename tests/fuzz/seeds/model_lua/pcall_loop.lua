@@ -1,0 +1,4 @@
+-- A loop that catches every error with pcall, inside an endless loop.
+while true do
+  pcall(function() while true do end end)
+end

@@ -1,0 +1,4 @@
+-- A syntax error on line 3.
+return {
+  frames = { { name = "a" parent = "ROOT" } },
+}
