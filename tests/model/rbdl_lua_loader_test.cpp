@@ -277,6 +277,7 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCase{"require_parent.lua", "require '../x'", "require \"../x\"", ""},
         BrokenCase{"binary_load.lua", "binary chunk", "assert(f", ""},
         BrokenCase{"pattern_bomb.lua", "too costly for the sandbox", "s:find", ""},
+        BrokenCase{"c_loops.lua", "table.move of more elements", "local t = table.move", ""},
         BrokenCase{"syntax_error.lua", "'}' expected", "parent = \"ROOT\"", ""},
         BrokenCase{"runtime_error.lua", "attempt to get length of a nil value", "#frames", ""},
         BrokenCase{"returns_nothing.lua", "return model", "", ""},

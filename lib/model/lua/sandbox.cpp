@@ -182,6 +182,38 @@ int GuardedPattern(lua_State* L) {
   return lua_gettop(L);
 }
 
+// string.rep and table.move loop in C for as many times as asked even when that produces
+// nothing (an empty string, moving nils), which the allocator cannot stop: refused beyond what
+// the memory limit could hold anyway.
+int GuardedRep(lua_State* L) {
+  std::size_t length = 0;
+  std::size_t separator = 0;
+  luaL_checklstring(L, 1, &length);
+  const lua_Integer n = luaL_checkinteger(L, 2);
+  luaL_optlstring(L, 3, "", &separator);
+  if (n > 0 && length + separator == 0) {
+    lua_pushliteral(L, "");
+    return 1;
+  }
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, 1);
+  return 1;
+}
+
+int GuardedMove(lua_State* L) {
+  const lua_Integer first = luaL_checkinteger(L, 2);
+  const lua_Integer last = luaL_checkinteger(L, 3);
+  const auto limit = static_cast<lua_Integer>(Of(L)->limits.memory_bytes / 16);
+  if (last >= first && (first < 0 ? last > limit + first : last - first > limit)) {
+    return luaL_error(L, "table.move of more elements than the sandbox's memory could hold");
+  }
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
+  return lua_gettop(L);
+}
+
 // ---- what the model may do ------------------------------------------------------------------
 
 // load() for text chunks only (a binary chunk can crash the VM).
@@ -369,6 +401,9 @@ int ProtectedMain(lua_State* L) {
   Wrap(L, string_table, "match", GuardedPattern, false);
   Wrap(L, string_table, "gmatch", GuardedPattern, false);
   Wrap(L, string_table, "gsub", GuardedPattern, false);
+  Wrap(L, string_table, "rep", GuardedRep, false);
+  lua_getfield(L, globals, LUA_TABLIBNAME);
+  Wrap(L, lua_gettop(L), "move", GuardedMove, false);
   lua_settop(L, 0);
 
   lua_newtable(L);

@@ -8,7 +8,8 @@
 // folder only (a dotted name maps to sub-folders; no "..", no absolute paths, no symlink out of
 // the folder). An allocator caps the memory, a count hook caps the instructions, `pcall` and
 // `xpcall` cannot swallow those two limits, and string patterns too costly for the subject's
-// length are refused (the pattern matcher is C code the count hook never sees). A hostile file
+// length are refused (the pattern matcher is C code the count hook never sees), as are
+// string.rep and table.move loops that would run on without allocating. A hostile file
 // therefore ends in an error, never in a hang or a crash.
 //
 // The result is copied out with raw accesses only (no metamethod runs outside the sandbox's
@@ -57,7 +58,7 @@ struct LuaSandboxLimits {
   std::size_t memory_bytes{128u << 20};          ///< everything the Lua state allocates
   std::uint64_t instructions{ZMPKIT_LUA_INSTRUCTION_LIMIT};  ///< Lua VM instructions, required files included
   std::size_t file_bytes{16u << 20};             ///< each file the model runs
-  std::size_t values{2'000'000};                 ///< values copied out of the result
+  std::size_t values{500'000};                   ///< values copied out of the result
   double pattern_cost{1e9};                      ///< (subject length + 1)^(quantifiers + 1) at most
 };
 
