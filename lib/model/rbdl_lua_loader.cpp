@@ -79,6 +79,7 @@ struct Frame {
   double mass{0.0};
   Eigen::Vector3d com{Eigen::Vector3d::Zero()};
   Eigen::Matrix3d inertia{Eigen::Matrix3d::Zero()};
+  bool inertia_defaulted{false};
   std::vector<int> children;
 };
 
@@ -243,7 +244,9 @@ bool RbdlLuaReader::ReadTop(const LuaValue& top) {
   for (std::size_t i = 0; i < frames->array.size(); ++i) {
     Frame& frame = frames_[i];
     frame.index = static_cast<int>(i) + 1;
-    if (!ReadFrame(frames->array[i], frame)) continue;
+    // A frame with a bad body or joint still names itself and its parent, so that its children
+    // are not reported too.
+    if (!ReadFrame(frames->array[i], frame) && frame.parent_name.empty()) continue;
     if (frame.parent_name == "ROOT") {
       frame.parent = -1;
     } else if (const auto it = index_of.find(frame.parent_name); it != index_of.end()) {
@@ -570,7 +573,7 @@ bool RbdlLuaReader::ReadBody(const LuaValue& value, Frame& frame) {
     }
   } else {
     frame.inertia = Eigen::Matrix3d::Identity();
-    Warning(frame, "its body has no inertia; RBDL's default, the identity (1 kg·m² about each axis), is used");
+    frame.inertia_defaulted = true;  // warned about in Build, unless the frame is a dropped virtual one
   }
   return true;
 }
@@ -698,7 +701,10 @@ bool RbdlLuaReader::Build(RobotModel& model) {
       translation += fmt::format("{}{}_t{}", letter == 'x' ? "" : ", ", base.name, letter);
     }
     translation += ")";
-    const bool quaternion = first.joint_type == "JointTypeFloatingBase";
+    const bool quaternion = std::any_of(chain.begin(), chain.end(), [&](int f) {
+      const std::string& type = frames_[static_cast<std::size_t>(f)].joint_type;
+      return type == "JointTypeFloatingBase" || type == "JointTypeSpherical";
+    });
     std::string virtual_frames;
     for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
       virtual_frames += fmt::format("{}'{}'", k == 0 ? "" : ", ", frames_[static_cast<std::size_t>(chain[k])].name);
@@ -707,8 +713,8 @@ bool RbdlLuaReader::Build(RobotModel& model) {
         chain.size() > 1 ? fmt::format(", from the virtual frame{} {}", chain.size() > 2 ? "s" : "", virtual_frames)
                          : std::string();
     const std::string quaternion_note =
-        quaternion ? " (JointTypeFloatingBase: in RBDL's q the rotation is a quaternion, x, y, z here and w at the "
-                     "end of q)"
+        quaternion ? " (JointTypeFloatingBase or JointTypeSpherical: in RBDL's q the rotation is a quaternion, "
+                     "x, y, z in place of the three angles and w at the end of q)"
                    : "";
     const std::string message = fmt::format(
         "floating base '{}' (kFree root){}: RBDL's first six coordinates ({}) are its pose, X_WB = {}{} · {}; "
@@ -747,10 +753,15 @@ bool RbdlLuaReader::Build(RobotModel& model) {
     }
     AddFrameLinks(static_cast<int>(i), parent < 0 ? 0 : frame_link_[static_cast<std::size_t>(parent)], model);
   }
+  const int base_frame = chain.empty() ? -1 : chain.back();
   for (std::size_t i = 0; i < frames_.size(); ++i) {
     const Frame& frame = frames_[i];
-    if (frame.joint_type == "JointTypeSpherical" ||
-        (frame.joint_type == "JointTypeFloatingBase" && frame_link_[i] != 0)) {
+    const bool dropped = frame_link_[i] == 0 && !chain.empty() && static_cast<int>(i) != base_frame;
+    if (frame.inertia_defaulted && !dropped) {
+      Warning(frame, "its body has no inertia; RBDL's default, the identity (1 kg·m² about each axis), is used");
+    }
+    if ((frame.joint_type == "JointTypeSpherical" || frame.joint_type == "JointTypeFloatingBase") &&
+        frame_link_[i] != 0) {
       Warning(frame, fmt::format("{}: RBDL's coordinates of its rotation are a quaternion (w at the end of q); "
                                  "zmpkit's are Euler angles about z, y, x ({}_{} .. {}_{}), so a log's values "
                                  "for it need converting",

@@ -208,6 +208,21 @@ TEST(RbdlLuaVirtualChain, SixVirtualFramesMakeTheFloatingBase) {
   ExpectPose(data.X_WL[model->FindLink("arm")], arm, "arm");
 }
 
+TEST(RbdlLuaVirtualChain, TranslationXyzThenSphericalIsTheFloatingBase) {
+  const auto path = TestData("models/rbdl_lua/translation_spherical.lua");
+  CollectingSink sink;
+  const auto model = LoadRobotModel(path, {}, sink);
+  ASSERT_TRUE(model) << AllDiagnostics(sink);
+  EXPECT_EQ(CheckModelInvariants(*model), "");
+  ASSERT_TRUE(model->floating_base());
+  EXPECT_EQ(model->links[0].name, "pelvis");
+  EXPECT_EQ(model->CoordinateNames(), (std::vector<std::string>{"thigh"}));
+  const Diagnostic* note = FindDiagnostic(sink, Severity::kNote, "floating base 'pelvis'");
+  ASSERT_NE(note, nullptr) << AllDiagnostics(sink);
+  EXPECT_NE(note->message.find("quaternion"), std::string::npos) << note->message;
+  EXPECT_EQ(sink.warning_count(), 0u) << AllDiagnostics(sink);
+}
+
 // ---- fixed_arm.lua: a welded root, named types, a flat 6-vector, a spherical joint ------------
 
 TEST(RbdlLuaFixedArm, FixedRootAndNamedJointTypes) {
