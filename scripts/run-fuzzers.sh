@@ -13,8 +13,9 @@ seconds=${1:-25}
 build=${ZMPKIT_FUZZ_BUILD:-build-fuzz}
 formats=(hrpsys_seqplay hrpsys_datalogger delimited zmpkit_csv openhrp_log grxui_csv)
 # model-file targets (tests/fuzz/fuzz_model.cpp), seeded with tests/fuzz/seeds/model_<format>
-# and that format's hand-written models in tests/data/models/<format>
-model_formats=(body)
+# and that format's hand-written models in tests/data/models/<folder>
+declare -A model_fixtures=([body]=body [lua]=rbdl_lua)
+model_formats=(body lua)
 
 command -v clang++ >/dev/null || { echo "fuzz: clang++ not found (scripts/setup.sh installs clang)" >&2; exit 1; }
 CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -48,7 +49,7 @@ for format in "${formats[@]}"; do
   run_target "fuzz_$format" "tests/fuzz/seeds/$format" tests/data/io/broken
 done
 for format in "${model_formats[@]}"; do
-  run_target "fuzz_model_$format" "tests/fuzz/seeds/model_$format" "tests/data/models/$format"
+  run_target "fuzz_model_$format" "tests/fuzz/seeds/model_$format" "tests/data/models/${model_fixtures[$format]}"
 done
 if [ ${#failed[@]} -gt 0 ]; then
   echo "fuzz: ${#failed[@]} target(s) failed: ${failed[*]}" >&2

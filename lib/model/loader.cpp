@@ -14,6 +14,7 @@ std::string_view ToString(ModelFormat format) {
     case ModelFormat::kUrdf: return "urdf";
     case ModelFormat::kMjcf: return "mjcf";
     case ModelFormat::kChoreonoidBody: return "choreonoid-body";
+    case ModelFormat::kRbdlLua: return "rbdl-lua";
   }
   return "vrml";
 }
@@ -89,11 +90,12 @@ std::optional<ModelFormat> DetectModelFormat(const std::filesystem::path& path, 
   if (extension == ".urdf") return ModelFormat::kUrdf;
   if (extension == ".xml" || extension == ".mjcf") return ModelFormat::kMjcf;
   if (extension == ".body") return ModelFormat::kChoreonoidBody;
+  if (extension == ".lua") return ModelFormat::kRbdlLua;
 
   sink.Error(path.string(), 1, 1,
              fmt::format("cannot tell the model format: expected a '#VRML V2.0' header, a <robot> "
                          "(URDF) or <mujoco> (MJCF) root element, 'format: ChoreonoidBody', or a "
-                         ".wrl/.urdf/.xml/.body extension"));
+                         ".wrl/.urdf/.xml/.body/.lua extension"));
   return std::nullopt;
 }
 
@@ -106,6 +108,7 @@ std::optional<RobotModel> LoadRobotModel(const std::filesystem::path& path, cons
     case ModelFormat::kUrdf: return LoadUrdfModel(path, options, sink);
     case ModelFormat::kMjcf: return LoadMjcfModel(path, options, sink);
     case ModelFormat::kChoreonoidBody: return LoadChoreonoidBodyModel(path, options, sink);
+    case ModelFormat::kRbdlLua: return LoadRbdlLuaModel(path, options, sink);
   }
   return std::nullopt;
 }

@@ -28,8 +28,12 @@ foreach(entry IN LISTS zmpkit_fuzzers)
   list(APPEND zmpkit_fuzz_targets fuzz_${format})
 endforeach()
 # Model files: format -> the file name the input is written to (fuzz_model.cpp, LoadRobotModel)
+# A fuzz build caps the Lua sandbox at 10 million instructions (instead of 100 million) so that an
+# endless loop costs a fraction of a second under ASan.
+target_compile_definitions(zmpkit_core PRIVATE ZMPKIT_LUA_INSTRUCTION_LIMIT=10000000)
 set(zmpkit_model_fuzzers
-  "body|robot.body")
+  "body|robot.body"
+  "lua|model.lua")
 foreach(entry IN LISTS zmpkit_model_fuzzers)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 format)

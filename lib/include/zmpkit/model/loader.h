@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// Loading a robot model from a file. The format is chosen by content first (a `#VRML` first
-/// line, a `<robot>` or `<mujoco>` root element, `format: ChoreonoidBody`), then by extension.
+/// line, a `<robot>` or `<mujoco>` root element, `format: ChoreonoidBody`), then by extension
+/// (`.lua`: an RBDL Lua model).
 
 #include <filesystem>
 #include <optional>
@@ -14,7 +15,7 @@
 
 namespace zmpkit {
 
-enum class ModelFormat { kVrml, kUrdf, kMjcf, kChoreonoidBody };
+enum class ModelFormat { kVrml, kUrdf, kMjcf, kChoreonoidBody, kRbdlLua };
 
 std::string_view ToString(ModelFormat format);
 
@@ -45,5 +46,8 @@ std::optional<RobotModel> LoadMjcfModel(const std::filesystem::path& path,
 /// Choreonoid `.body` (YAML). q follows the jointIds, then file order for joints without one.
 std::optional<RobotModel> LoadChoreonoidBodyModel(const std::filesystem::path& path,
                                                   const ModelLoadOptions& options, DiagnosticSink& sink);
+/// An RBDL Lua model (rbdl addons/luamodel), run by Lua 5.4 in a sandbox (see docs/formats.md).
+std::optional<RobotModel> LoadRbdlLuaModel(const std::filesystem::path& path,
+                                           const ModelLoadOptions& options, DiagnosticSink& sink);
 
 }  // namespace zmpkit
