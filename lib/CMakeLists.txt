@@ -34,9 +34,12 @@ target_sources(zmpkit_core PRIVATE
   model/vrml/parser.cpp
   model/vrml/shapes.cpp
   model/vrml/text.cpp
-  # model/: URDF (urdfdom) and MJCF (MuJoCo's compiler)
+  # model/: URDF (urdfdom) and MJCF (zmpkit's own reader, tinyxml2)
   model/urdf_loader.cpp
   model/mjcf_loader.cpp
+  model/mjcf/defaults.cpp
+  model/mjcf/documents.cpp
+  model/mjcf/geometry.cpp
   model/urdf/console_capture.cpp
   model/urdf/sole_support.cpp
   model/urdf/xml_support.cpp
@@ -48,7 +51,7 @@ target_include_directories(zmpkit_core PUBLIC
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(zmpkit_core
   PUBLIC Eigen3::Eigen fmt::fmt zmpkit_build_flags
-  PRIVATE mujoco::mujoco urdfdom::urdfdom_model tinyxml2::tinyxml2)
+  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
 add_subdirectory(io)  # importers, manifests, export (lib/io/CMakeLists.txt)
 add_subdirectory(analysis)  # ZMPs, filters, contact, support polygons, metrics (lib/analysis/CMakeLists.txt)
 add_subdirectory(render)  # zmpkit::render: the figure set and the cairo renderer (lib/render/CMakeLists.txt)

@@ -37,6 +37,8 @@ zmpkit_add_test(vrml_loader_test SOURCES model/vrml_loader_test.cpp)
 zmpkit_add_test(urdf_loader_test SOURCES model/urdf_loader_test.cpp LIBS console_bridge::console_bridge)
 zmpkit_add_test(mjcf_loader_test SOURCES model/mjcf_loader_test.cpp LIBS mujoco::mujoco)
 zmpkit_add_test(kinematics_oracle_test SOURCES model/kinematics_oracle_test.cpp LIBS mujoco::mujoco)
+# MuJoCo 2.2.2 as the oracle of zmpkit's own MJCF reader
+zmpkit_add_test(mjcf_oracle_test SOURCES model/mjcf_oracle_test.cpp LIBS mujoco::mujoco)
 
 # Sample robot: VRML, URDF and MJCF twins agree
 zmpkit_add_test(sample_robot_twins_test SOURCES model/sample_robot_twins_test.cpp)
