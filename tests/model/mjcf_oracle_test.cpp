@@ -2,17 +2,21 @@
 // sample robot, the committed fixtures, and the 2.2.2 twins of the MuJoCo 3.x fixtures (the
 // same model with the 3.x-only attributes taken out and the absent meshes replaced by massless
 // boxes). Per body: mass, centre of mass and inertia tensor equal MuJoCo's (body_mass,
-// body_ipos, body_inertia rotated by body_iquat) within 1e-9 relative; the whole-body CoM at
+// body_ipos, the principal moments body_inertia) within 1e-9 relative, the inertia tensors
+// within 1e-7 (MuJoCo's principal axes are converged to about 1e-8); the whole-body CoM at
 // qpos0 within 1e-9 relative; every link frame equals mj_kinematics' xpos/xmat within 1e-12 m
 // (and 1e-12 per rotation entry) over 1000 random seeded configurations. A ball joint's three
 // hinges (x, y, z) go to MuJoCo as the quaternion of Rx * Ry * Rz.
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <cstdio>
 #include <numbers>
 #include <random>
 #include <string>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -28,7 +32,8 @@ using ::zmpkit::testing::Samples;
 using ::zmpkit::testing::TestData;
 
 constexpr double kFrameTol = 1e-12;     // [m], rotation-matrix entries
-constexpr double kRelativeTol = 1e-9;   // masses, CoMs, inertias
+constexpr double kRelativeTol = 1e-9;   // masses, CoMs, principal moments of inertia
+constexpr double kAxesTol = 1e-7;       // inertia tensors (see the principal axes below)
 constexpr int kSamples = 1000;
 
 struct MjModelDeleter {
@@ -88,7 +93,14 @@ void RunOracle(const OracleCase& c) {
     const Eigen::Matrix3d I_mj =
         R * Eigen::Vector3d(m->body_inertia[3 * b], m->body_inertia[3 * b + 1], m->body_inertia[3 * b + 2]).asDiagonal() *
         R.transpose();
-    EXPECT_LT((link.I_Lcom_L - I_mj).norm() / std::max(1e-300, I_mj.norm()), kRelativeTol)
+    // The principal moments to 1e-9; the tensor to 1e-7 only: MuJoCo's principal axes
+    // (body_iquat, from its iterative mju_eig3) are converged to about 1e-8.
+    Eigen::Vector3d moments_mj(m->body_inertia[3 * b], m->body_inertia[3 * b + 1], m->body_inertia[3 * b + 2]);
+    std::sort(moments_mj.data(), moments_mj.data() + 3);
+    const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(link.I_Lcom_L).eigenvalues();
+    EXPECT_LT((moments - moments_mj).norm() / std::max(1e-300, moments_mj.norm()), kRelativeTol)
+        << c.label << ": " << link.name << " " << moments.transpose() << " vs " << moments_mj.transpose();
+    EXPECT_LT((link.I_Lcom_L - I_mj).norm() / std::max(1e-300, I_mj.norm()), kAxesTol)
         << c.label << ": " << link.name << "\n" << link.I_Lcom_L << "\nvs\n" << I_mj;
   }
   EXPECT_EQ(static_cast<int>(link_body.size()), c.bodies) << c.label;
@@ -208,7 +220,9 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Same("zmpbot", Samples("robot/zmpbot.xml"), 13),
                       Same("small_biped", TestData("models/mjcf/small_biped.xml"), 10),
                       Same("fixed_arm", TestData("models/mjcf/fixed_arm.xml"), 3),
-                      Same("hinge_top", TestData("models/mjcf/hinge_top.xml"), 3)),
+                      Same("hinge_top", TestData("models/mjcf/hinge_top.xml"), 3),
+                      Same("features", TestData("models/mjcf/features.xml"), 6),
+                      Same("compiler_options", TestData("models/mjcf/compiler_options.xml"), 3)),
     [](const ::testing::TestParamInfo<OracleCase>& param_info) { return std::string(param_info.param.label); });
 
 }  // namespace
