@@ -1,9 +1,12 @@
-// The MJCF loader: small committed models (a floating biped, a fixed-base arm, a hinge at the
-// top) checked against what MuJoCo itself compiles, and a corpus of broken files that must each
-// give one clear error with file and line.
+// The MJCF loader (zmpkit's own reader): small committed models (a floating biped, a fixed-base
+// arm, a hinge at the top, the features fixture, a MuJoCo 3.x Menagerie-style humanoid) checked
+// against closed forms and what MuJoCo itself compiles, and a corpus of broken files that must
+// each give one clear error with file and line. mjcf_oracle_test compares masses and frames with
+// MuJoCo 2.2.2 on every file it compiles.
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <string>
 
@@ -242,7 +245,7 @@ TEST(MjcfLoader, HingeOnTheTopBodyHangsFromAWorldLinkAndBoxesGiveSoles) {
   }
 }
 
-TEST(MjcfLoader, RestoresMujocosWarningHookAndNeverPrints) {
+TEST(MjcfLoader, NeverPrintsNorTouchesMujocosWarningHook) {
   static int calls = 0;
   void (*mine)(const char*) = [](const char*) { ++calls; };
   mju_user_warning = mine;
@@ -300,7 +303,8 @@ TEST(MjcfLoader, SoleFilesGivenInTheOptionsComeFirst) {
 }
 
 TEST(MjcfLoader, EveryPrefixOfAGoodFileFailsCleanlyOrLoads) {
-  std::ifstream in(TestData("models/mjcf/small_biped.xml"));
+  for (const char* file : {"models/mjcf/small_biped.xml", "models/mjcf/menagerie_like.xml"}) {
+  std::ifstream in(TestData(file));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   TempDir dir;
   for (std::size_t n = 0; n < text.size(); n += 89) {
@@ -313,6 +317,7 @@ TEST(MjcfLoader, EveryPrefixOfAGoodFileFailsCleanlyOrLoads) {
         EXPECT_GT(d.line, 0) << n << ": " << Format(d);
       }
     }
+  }
   }
 }
 
@@ -352,7 +357,11 @@ INSTANTIATE_TEST_SUITE_P(
                       BrokenCase{"not_xml.xml", "", "not XML"},
                       BrokenCase{"empty.xml", "", "empty"},
                       BrokenCase{"include_cycle.xml", "<include", "already included"},
-                      BrokenCase{"ball_joint.xml", "type=\"ball\"", "ball"},
+                      BrokenCase{"unknown_body.xml", "no_such_body", "body 'no_such_body', which is not defined"},
+                      BrokenCase{"mesh_inertia.xml", "type=\"mesh\"", "cannot be known"},
+                      BrokenCase{"unknown_class.xml", "class=\"arm\"", "no default class 'arm'"},
+                      BrokenCase{"two_orientations.xml", "euler=", "both 'quat' and 'euler'"},
+                      BrokenCase{"include_missing.xml", "<include", "does not exist"},
                       BrokenCase{"two_robots.xml", "name=\"second\"", "top-level bodies have joints"},
                       BrokenCase{"not_mjcf.xml", "<robot", "URDF"}),
     [](const ::testing::TestParamInfo<BrokenCase>& param_info) {
@@ -365,6 +374,159 @@ TEST(MjcfLoader, AMissingFileIsAnError) {
   EXPECT_FALSE(LoadMjcfModel(TestData("models/mjcf/broken/no_such_file.xml"), {}, sink));
   ASSERT_EQ(sink.error_count(), 1u);
   EXPECT_NE(sink.diagnostics().front().message.find("does not exist"), std::string::npos);
+}
+
+
+TEST(MjcfLoader, AnErrorInAnIncludedFileNamesThatFileAndLine) {
+  CollectingSink sink;
+  EXPECT_FALSE(LoadMjcfModel(TestData("models/mjcf/broken/bad_number_in_include.xml"), {}, sink));
+  ASSERT_EQ(sink.error_count(), 1u) << AllDiagnostics(sink);
+  const Diagnostic& error = sink.diagnostics().front();
+  const auto part = TestData("models/mjcf/broken/bad_number_part.xml");
+  EXPECT_EQ(std::filesystem::path(error.path).filename(), part.filename());
+  EXPECT_EQ(error.line, LineOf(part, "1,5"));
+  EXPECT_NE(error.message.find("'range'"), std::string::npos) << Format(error);
+}
+
+// ---- the features fixture: defaults, includes, orientations, ball and chained joints ---------------
+
+class MjcfFeatures : public MjcfSmallBiped {
+ protected:
+  void SetUp() override {
+    path_ = TestData("models/mjcf/features.xml");
+    model_ = LoadMjcfModel(path_, {}, sink_);
+    ASSERT_TRUE(model_) << AllDiagnostics(sink_);
+  }
+};
+
+TEST_F(MjcfFeatures, LinksJointsAndTheBallAsThreeHinges) {
+  EXPECT_EQ(CheckModelInvariants(*model_), "");
+  EXPECT_EQ(sink_.warning_count(), 0u) << AllDiagnostics(sink_);
+  std::vector<std::string> order;
+  for (const Link& link : model_->links) order.push_back(link.name);
+  EXPECT_EQ(order, (std::vector<std::string>{"base", "arm/shoulder_x", "arm/shoulder_y", "arm", "forearm/elbow",
+                                             "forearm/forearm_twist", "forearm", "hand", "l_leg/l_hip_roll", "l_leg",
+                                             "l_foot"}));
+  EXPECT_EQ(model_->CoordinateNames(),
+            (std::vector<std::string>{"shoulder_x", "shoulder_y", "shoulder_z", "elbow", "forearm_twist",
+                                      "forearm_extend", "wrist", "l_hip_roll", "l_hip_pitch", "l_ankle"}));
+  for (const char* axis : {"arm/shoulder_x", "arm/shoulder_y", "arm"}) {
+    const Joint& j = L(axis).joint;
+    EXPECT_EQ(j.type, JointType::kRevolute) << axis;
+    EXPECT_TRUE(std::isnan(j.lower)) << axis << ": a ball's cone range is no hinge limit";
+    EXPECT_TRUE(j.X_JL.p.isApprox(Eigen::Vector3d(0, 0, -0.02), kTol)) << axis;
+  }
+  EXPECT_TRUE(L("arm/shoulder_y").joint.axis_J.isApprox(Eigen::Vector3d::UnitY(), kTol));
+  EXPECT_TRUE(HasDiagnostic(sink_, Severity::kNote, "three hinges"));
+  // eulerseq="zXy", euler="0 45 10" (degrees): Rz(0), then X about the fixed axis, then y about
+  // the moving one: R = Rx(45) * Ry(10).
+  const Eigen::Matrix3d R_arm = AxisAngleToRotation(Eigen::Vector3d::UnitX(), 45 * kDeg) *
+                                AxisAngleToRotation(Eigen::Vector3d::UnitY(), 10 * kDeg);
+  EXPECT_TRUE(L("arm/shoulder_x").joint.X_PJ.R.isApprox(R_arm, 1e-12));
+  // The leg's joints from its childclass: axis 1 0 0 and pos 0 0 0.01 (class leg), range +-60 deg
+  // (class main); l_hip_pitch sets its own axis.
+  const Joint& roll = L("l_leg/l_hip_roll").joint;
+  EXPECT_TRUE(roll.axis_J.isApprox(Eigen::Vector3d::UnitX(), kTol));
+  EXPECT_TRUE(roll.X_JL.p.isApprox(Eigen::Vector3d(0, 0, -0.01), kTol));
+  EXPECT_NEAR(roll.upper, 60 * kDeg, 1e-15);
+  EXPECT_TRUE(L("l_leg").joint.axis_J.isApprox(Eigen::Vector3d::UnitY(), kTol));
+  // forearm_extend: a slide with ref 0.01 folded into X_PJ, range in metres (no degrees).
+  const Joint& extend = L("forearm").joint;
+  EXPECT_EQ(extend.type, JointType::kPrismatic);
+  EXPECT_DOUBLE_EQ(extend.upper, 0.05);
+}
+
+TEST_F(MjcfFeatures, MassesFromClassesAndPrimitives) {
+  // l_foot: a box of class foot, half sizes 0.08 0.04 0.01 at density 1200.
+  EXPECT_NEAR(L("l_foot").mass, 1200 * 8 * 0.08 * 0.04 * 0.01, 1e-12);
+  // forearm: a cylinder of class heavy (mass 2), r = 0.025, half length 0.12 at z = -0.12.
+  const Link& forearm = L("forearm");
+  EXPECT_DOUBLE_EQ(forearm.mass, 2.0);
+  EXPECT_TRUE(forearm.p_LLcom.isApprox(Eigen::Vector3d(0, 0, -0.12), kTol));
+  EXPECT_NEAR(forearm.I_Lcom_L(0, 0), 2.0 * (3 * 0.025 * 0.025 + 0.24 * 0.24) / 12, 1e-15);
+  EXPECT_NEAR(forearm.I_Lcom_L(2, 2), 2.0 * 0.025 * 0.025 / 2, 1e-15);
+  // arm: a capsule from 0 to -0.3 of radius 0.03 at density 800.
+  const double volume = std::numbers::pi * 0.03 * 0.03 * (0.3 + 4.0 / 3.0 * 0.03);
+  EXPECT_NEAR(L("arm").mass, 800 * volume, 1e-12);
+  EXPECT_TRUE(L("arm").p_LLcom.isApprox(Eigen::Vector3d(0, 0, -0.15), kTol));
+  // hand: its <inertial> wins over its box (inertiafromgeom="auto").
+  EXPECT_DOUBLE_EQ(L("hand").mass, 0.4);
+  for (const char* massless : {"arm/shoulder_x", "arm/shoulder_y", "forearm/elbow", "l_leg/l_hip_roll"}) {
+    EXPECT_EQ(L(massless).mass, 0.0) << massless;
+  }
+}
+
+TEST_F(MjcfFeatures, ShapesSensorsAndSoleFromClasses) {
+  const Link& base = L("base");
+  ASSERT_EQ(base.visuals.size(), 4u) << "box, sphere, cylinder, mesh; the ellipsoid is not drawn";
+  EXPECT_TRUE(base.visuals[0].rgba.isApprox(Eigen::Vector4d(0.3, 0.3, 0.8, 1), 1e-12)) << "the class's rgba beats the material";
+  EXPECT_EQ(base.visuals[3].kind, VisualShape::Kind::kMesh);
+  EXPECT_EQ(base.visuals[3].mesh_vertices.cols(), 4);
+  EXPECT_EQ(base.visuals[3].mesh_triangles.cols(), 4) << "the tetrahedron's hull";
+  // The fromto cylinder: centred between its ends, its z axis along them.
+  const VisualShape& bar = base.visuals[2];
+  EXPECT_TRUE(bar.X_LG.p.isApprox(Eigen::Vector3d(0, 0.01, 0.065), kTol));
+  EXPECT_TRUE((bar.X_LG.R * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d(0.2, 0.02, 0.03).normalized(), 1e-12));
+  EXPECT_NEAR(bar.size.y(), Eigen::Vector3d(0.2, 0.02, 0.03).norm(), 1e-12);
+  EXPECT_TRUE(HasDiagnostic(sink_, Severity::kNote, "ellipsoid"));
+
+  const Sensor* ft = model_->FindSensor("l_ft");
+  ASSERT_NE(ft, nullptr);
+  EXPECT_EQ(ft->link, model_->FindLink("l_foot"));
+  const Sensor* gyro = model_->FindSensor("imu_gyro");
+  ASSERT_NE(gyro, nullptr);
+  EXPECT_TRUE((gyro->X_LS.R * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d(0, 0.3, 1).normalized(), 1e-12));
+  // The sole: a box site by its class (foot), named l_sole.
+  const Sole* sole = model_->FindSoleOnLink(model_->FindLink("l_foot"));
+  ASSERT_NE(sole, nullptr);
+  EXPECT_EQ(sole->name, "l_sole");
+  EXPECT_TRUE(sole->X_LF.p.isApprox(Eigen::Vector3d(0.03, 0, -0.031), kTol));
+  EXPECT_TRUE(sole->polygon_F[2].isApprox(Eigen::Vector2d(0.08, 0.04), kTol));
+}
+
+// ---- a MuJoCo 3.x file: loads, with one note per kind of thing ignored ------------------------------
+
+TEST(MjcfLoader, AMujoco3MenagerieStyleModelLoadsWithOneNotePerKind) {
+  CollectingSink sink;
+  const auto path = TestData("models/mjcf/menagerie_like.xml");
+  const auto model = LoadMjcfModel(path, {}, sink);
+  ASSERT_TRUE(model) << AllDiagnostics(sink);
+  EXPECT_EQ(CheckModelInvariants(*model), "");
+  EXPECT_EQ(sink.warning_count(), 0u) << AllDiagnostics(sink);
+  EXPECT_EQ(model->nq(), 8);
+  EXPECT_TRUE(model->floating_base());
+  std::map<std::string, int> kinds;  // a note's kind: its text up to the first ':'
+  for (const Diagnostic& d : sink.diagnostics()) {
+    EXPECT_EQ(d.severity, Severity::kNote) << Format(d);
+    EXPECT_GT(d.line, 0) << Format(d);
+    ++kinds[d.message.substr(0, d.message.find(':'))];
+  }
+  for (const auto& [kind, count] : kinds) EXPECT_EQ(count, 1) << kind;
+  for (const char* expected : {"ignored <actuator> sections", "ignored <tendon> sections", "ignored <contact> sections",
+                               "ignored <option> sections", "ignored sensors (framequat)"}) {
+    EXPECT_EQ(kinds.count(expected), 1u) << expected << "\n" << AllDiagnostics(sink);
+  }
+  EXPECT_TRUE(HasDiagnostic(sink, Severity::kNote, "actuatorfrcrange"));
+  EXPECT_TRUE(HasDiagnostic(sink, Severity::kNote, "7 mesh geoms without their mesh file"));
+  // The visual meshes stay as shapes with their (absent) files: the renderer draws stand-ins.
+  const Link& pelvis = model->links[0];
+  ASSERT_EQ(pelvis.visuals.size(), 2u);
+  EXPECT_EQ(pelvis.visuals[0].kind, VisualShape::Kind::kMesh);
+  EXPECT_EQ(std::filesystem::path(pelvis.visuals[0].mesh_path),
+            (path.parent_path() / "assets" / "pelvis.stl").lexically_normal());
+  EXPECT_TRUE(pelvis.visuals[0].rgba.isApprox(Eigen::Vector4d(0.7, 0.7, 0.75, 1), 1e-12)) << "the material's colour";
+  const Link& shin = model->links[static_cast<std::size_t>(model->FindLink("left_shin"))];
+  EXPECT_TRUE(shin.visuals.at(0).size.isApprox(Eigen::Vector3d::Constant(0.001), kTol)) << "the mesh's scale";
+  // Masses from the explicit inertials only (the visual geoms have zero density).
+  EXPECT_NEAR(model->TotalMass(), 8 + 2 * (3 + 2 + 0.8), 1e-12);
+  // <frame pos="0 -0.1 -0.05" euler="0 0 0.1"> around <body pos="0 0 -0.02">.
+  const Link& thigh = model->links[static_cast<std::size_t>(model->FindLink("right_thigh/right_hip_pitch"))];
+  EXPECT_TRUE(thigh.joint.X_PJ.p.isApprox(Eigen::Vector3d(0, -0.1, -0.07), kTol));
+  EXPECT_TRUE(thigh.joint.X_PJ.R.isApprox(AxisAngleToRotation(Eigen::Vector3d::UnitZ(), 0.1), 1e-12));
+  // Sensors and soles as in a 2.2.2 file.
+  ASSERT_NE(model->FindSensor("left_foot_ft"), nullptr);
+  ASSERT_NE(model->FindSensor("imu_gyro"), nullptr);
+  EXPECT_EQ(model->soles.size(), 2u);
 }
 
 }  // namespace

@@ -222,7 +222,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Same("fixed_arm", TestData("models/mjcf/fixed_arm.xml"), 3),
                       Same("hinge_top", TestData("models/mjcf/hinge_top.xml"), 3),
                       Same("features", TestData("models/mjcf/features.xml"), 6),
-                      Same("compiler_options", TestData("models/mjcf/compiler_options.xml"), 3)),
+                      Same("compiler_options", TestData("models/mjcf/compiler_options.xml"), 3),
+                      OracleCase{"menagerie_like", TestData("models/mjcf/menagerie_like.xml"),
+                                 TestData("models/mjcf/menagerie_like_twin.xml"), 7}),
     [](const ::testing::TestParamInfo<OracleCase>& param_info) { return std::string(param_info.param.label); });
 
 }  // namespace
