@@ -76,6 +76,7 @@ using tinyxml2::XMLElement;
 
 constexpr std::string_view kNotNeeded = "zmpkit reads the kinematics, the masses, shapes, sites and sensors only";
 constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr Eigen::Index kMaxHullVertices = 64;
 const Eigen::Vector4d kDefaultGeomRgba(0.5, 0.5, 0.5, 1.0);
 
 // The attributes zmpkit reads, per element kind; any other is noted as ignored.
@@ -119,6 +120,9 @@ bool LooksLikeSole(std::string_view name) {
   const std::string lower = model_internal::ToLower(name);
   return lower.find("sole") != std::string::npos || lower.find("foot") != std::string::npos;
 }
+
+// A group number as an int (a number outside int's range would be undefined to convert).
+int GroupOf(double value) { return static_cast<int>(std::clamp(value, -1e9, 1e9)); }
 
 std::string NameOf(const XMLElement* e) {
   const char* name = e->Attribute("name");
@@ -219,6 +223,7 @@ class MjcfReader {
                                              const char* name, std::size_t min_count, std::size_t max_count,
                                              std::string_view expected);
   bool Bool(const XMLElement* e, const char* name, bool fallback);
+  void ReadSizes(const XMLElement* e, std::string_view kind, const std::string& cls, Eigen::Vector3d& size);
   std::optional<RigidTransform> Pose(const XMLElement* e, std::string_view kind, const std::string& cls);
   std::string ClassOf(const XMLElement* e, const std::string& childclass);
   void CheckAttributes(const XMLElement* e);
@@ -286,6 +291,22 @@ std::optional<std::vector<double>> MjcfReader::Numbers(const XMLElement* e, std:
     return std::nullopt;
   }
   return values;
+}
+
+// `size` takes one to three numbers and, as in MuJoCo, those given replace only the first ones:
+// the class's sizes over the built-in ones, then the element's over those.
+void MjcfReader::ReadSizes(const XMLElement* e, std::string_view kind, const std::string& cls, Eigen::Vector3d& size) {
+  const auto fill = [&size](const std::vector<double>& values) {
+    for (std::size_t i = 0; i < values.size(); ++i) size[static_cast<Eigen::Index>(i)] = values[i];
+  };
+  constexpr std::string_view kExpected = "one to three sizes [m]";
+  if (e->Attribute("size") != nullptr && defaults_.Lookup(cls, kind, "size").first != nullptr) {
+    // The class's value, read through a lookup that skips the element's own.
+    const auto [text, at] = defaults_.Lookup(cls, kind, "size");
+    const auto values = model_internal::ParseNumbers(text);
+    if (values && !values->empty() && values->size() <= 3) fill(*values);  // a bad one is reported where used alone
+  }
+  if (const auto values = Numbers(e, kind, cls, "size", 1, 3, kExpected)) fill(*values);
 }
 
 bool MjcfReader::Bool(const XMLElement* e, const char* name, bool fallback) {
@@ -444,8 +465,8 @@ void MjcfReader::ReadCompiler(const XMLElement* e) {
     }
   }
   if (const auto range = Numbers(e, "compiler", "", "inertiagrouprange", 2, 2, "two geom groups, first and last")) {
-    compiler_.group_first = static_cast<int>((*range)[0]);
-    compiler_.group_last = static_cast<int>((*range)[1]);
+    compiler_.group_first = GroupOf((*range)[0]);
+    compiler_.group_last = GroupOf((*range)[1]);
   }
   if (const auto v = Numbers(e, "compiler", "", "boundmass", 1, 1, "a mass [kg]")) compiler_.boundmass = v->front();
   if (const auto v = Numbers(e, "compiler", "", "boundinertia", 1, 1, "an inertia [kg m^2]")) compiler_.boundinertia = v->front();
@@ -508,7 +529,9 @@ void MjcfReader::ReadAssets(const XMLElement* asset) {
         mesh.faces.resize(3, static_cast<Eigen::Index>(face->size() / 3));
         for (std::size_t i = 0; i < face->size(); ++i) mesh.faces(static_cast<Eigen::Index>(i % 3), static_cast<Eigen::Index>(i / 3)) = static_cast<int>((*face)[i]);
       } else {
-        mesh.faces = model_internal::mjcf::ConvexHullTriangles(mesh.vertices);  // MuJoCo's hull, for drawing
+        // MuJoCo draws a vertex-only mesh as its convex hull; the brute-force hull is for the few
+        // vertices written inline (more are not drawn, with a note).
+        if (n <= kMaxHullVertices) mesh.faces = model_internal::mjcf::ConvexHullTriangles(mesh.vertices);
       }
     } else if (docs_.errors() == 0) {
       docs_.Error(e, name, "<mesh> has neither 'file' nor 'vertex'; expected a mesh file or inline vertices");
@@ -545,7 +568,10 @@ void MjcfReader::ReadBodyChildren(const XMLElement* parent, int body, const Rigi
       spec.name = NameOf(e).empty() ? fmt::format("body{}", bodies_.size() + 1) : NameOf(e);
       spec.parent = body;
       spec.X_PB = X_BF * *pose;
-      body_names_.insert(spec.name);
+      if (!body_names_.insert(spec.name).second) {
+        docs_.Error(e, spec.name, fmt::format("a second body named '{}'; expected unique body names", spec.name));
+        continue;
+      }
       const int index = static_cast<int>(bodies_.size());
       bodies_.push_back(std::move(spec));
       ReadBodyChildren(e, index, RigidTransform::Identity(), inner_class);
@@ -587,7 +613,10 @@ void MjcfReader::ReadJoint(const XMLElement* e, BodySpec& body, const std::strin
   const std::string given_name = NameOf(e);
   joint.name = given_name.empty() ? fmt::format("joint{}", joint_count_) : given_name;
   ++joint_count_;
-  if (!given_name.empty()) joint_names_.insert(given_name);
+  if (!given_name.empty() && !joint_names_.insert(given_name).second) {
+    docs_.Error(e, given_name, fmt::format("a second joint named '{}'; expected unique joint names", given_name));
+    return;
+  }
   const char* type = kind == "freejoint" ? "free" : Attr(e, kind, cls, "type");
   const std::string_view t = type != nullptr ? type : "hinge";
   bool ball = false;
@@ -676,9 +705,7 @@ void MjcfReader::ReadGeom(const XMLElement* e, int body, const RigidTransform& X
   }
   geom.type = *parsed;
   if (mesh != nullptr) geom.mesh = mesh;
-  if (const auto size = Numbers(e, kind, cls, "size", 1, 3, "one to three sizes [m]")) {
-    for (std::size_t i = 0; i < size->size(); ++i) geom.size[static_cast<Eigen::Index>(i)] = (*size)[i];
-  }
+  ReadSizes(e, kind, cls, geom.size);
   const auto pose = Pose(e, kind, cls);
   if (!pose) return;
   geom.X_BG = X_BF * *pose;
@@ -707,9 +734,14 @@ void MjcfReader::ReadGeom(const XMLElement* e, int body, const RigidTransform& X
     geom.mass = mass->front();
   }
   if (const auto density = Numbers(e, kind, cls, "density", 1, 1, "a non-negative density [kg/m^3]")) {
+    if (density->front() < 0.0) {
+      docs_.Error(e, geom.name,
+                  fmt::format("<geom density=\"{}\">: the density is negative; expected a non-negative density [kg/m^3]",
+                              density->front()));
+    }
     geom.density = density->front();
   }
-  if (const auto group = Numbers(e, kind, cls, "group", 1, 1, "a geom group")) geom.group = static_cast<int>(group->front());
+  if (const auto group = Numbers(e, kind, cls, "group", 1, 1, "a geom group")) geom.group = GroupOf(group->front());
   if (body < 0) {
     world_geoms_.push_back(std::move(geom));
   } else {
@@ -730,9 +762,7 @@ void MjcfReader::ReadSite(const XMLElement* e, int body, const RigidTransform& X
     }
     site.type = *parsed;
   }
-  if (const auto size = Numbers(e, kind, cls, "size", 1, 3, "one to three sizes [m]")) {
-    for (std::size_t i = 0; i < size->size(); ++i) site.size[static_cast<Eigen::Index>(i)] = (*size)[i];
-  }
+  ReadSizes(e, kind, cls, site.size);
   const auto pose = Pose(e, kind, cls);
   if (!pose) return;
   site.X_BS = X_BF * *pose;
@@ -772,6 +802,10 @@ void MjcfReader::ReadInertial(const XMLElement* e, BodySpec& body) {
     const auto& f = *full;
     I << f[0], f[3], f[4], f[3], f[1], f[5], f[4], f[5], f[2];
   } else if (const auto diag = Numbers(e, kind, "", "diaginertia", 3, 3, "three principal moments [kg m^2]")) {
+    if (std::any_of(diag->begin(), diag->end(), [](double v) { return v < 0.0; })) {
+      docs_.Error(e, body.name, "<inertial diaginertia>: a moment is negative; expected three non-negative moments [kg m^2]");
+      return;
+    }
     I = Eigen::Vector3d((*diag)[0], (*diag)[1], (*diag)[2]).asDiagonal();
   } else if (e->Attribute("fullinertia") == nullptr && e->Attribute("diaginertia") == nullptr) {
     docs_.Error(e, body.name, "<inertial> has neither 'diaginertia' nor 'fullinertia'; expected the body's inertia");
@@ -1122,7 +1156,8 @@ void MjcfReader::AddGeoms(RobotModel& model) {
             if (!mesh.file_exists && missing++ == 0) first_missing = geom.e;
           } else {
             if (mesh.faces.cols() == 0) {
-              docs_.Ignore(geom.e, "inline meshes not drawn (coplanar vertices and no faces)", "", "they have no hull");
+              docs_.Ignore(geom.e, "inline meshes not drawn (no faces, and coplanar or more than 64 vertices)", "",
+                          "zmpkit computes the hull of a few inline vertices only");
               continue;
             }
             shape.size = Eigen::Vector3d::Ones();
