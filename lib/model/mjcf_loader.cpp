@@ -1191,9 +1191,9 @@ void MjcfReader::AddGeoms(RobotModel& model) {
   }
   if (missing > 0) {
     docs_.Note(first_missing, "",
-               fmt::format("{} mesh geom{} without {} mesh file (the first here): drawn as stand-ins; the masses come "
-                           "from the bodies' <inertial>s",
-                           missing, missing == 1 ? "" : "s", missing == 1 ? "its" : "their"));
+               fmt::format("{} mesh geom{} without {} mesh file (the first here): drawn as stand-in{}; no mass depends "
+                           "on them",
+                           missing, missing == 1 ? "" : "s", missing == 1 ? "its" : "their", missing == 1 ? "" : "s"));
   }
 }
 

@@ -362,6 +362,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BrokenCase{"unknown_class.xml", "class=\"arm\"", "no default class 'arm'"},
                       BrokenCase{"two_orientations.xml", "euler=", "both 'quat' and 'euler'"},
                       BrokenCase{"include_missing.xml", "<include", "does not exist"},
+                      BrokenCase{"repeated_name.xml", "pos=\"0 -0.1 -0.2\"", "a second body named 'leg'"},
                       BrokenCase{"two_robots.xml", "name=\"second\"", "top-level bodies have joints"},
                       BrokenCase{"not_mjcf.xml", "<robot", "URDF"}),
     [](const ::testing::TestParamInfo<BrokenCase>& param_info) {
