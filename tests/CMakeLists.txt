@@ -40,6 +40,8 @@ zmpkit_add_test(choreonoid_body_loader_test SOURCES model/choreonoid_body_loader
 zmpkit_add_test(urdf_loader_test SOURCES model/urdf_loader_test.cpp LIBS console_bridge::console_bridge)
 zmpkit_add_test(mjcf_loader_test SOURCES model/mjcf_loader_test.cpp LIBS mujoco::mujoco)
 zmpkit_add_test(kinematics_oracle_test SOURCES model/kinematics_oracle_test.cpp LIBS mujoco::mujoco)
+# MuJoCo 2.2.2 as the oracle of zmpkit's own MJCF reader
+zmpkit_add_test(mjcf_oracle_test SOURCES model/mjcf_oracle_test.cpp LIBS mujoco::mujoco)
 
 # RBDL Lua loader tests (a plain Lua state reads the real model independently)
 zmpkit_add_test(rbdl_lua_loader_test SOURCES model/rbdl_lua_loader_test.cpp LIBS PkgConfig::lua)

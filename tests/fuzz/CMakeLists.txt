@@ -33,7 +33,8 @@ endforeach()
 target_compile_definitions(zmpkit_core PRIVATE ZMPKIT_LUA_INSTRUCTION_LIMIT=10000000)
 set(zmpkit_model_fuzzers
   "body|robot.body"
-  "lua|model.lua")
+  "lua|model.lua"
+  "mjcf|model.xml")
 foreach(entry IN LISTS zmpkit_model_fuzzers)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 format)
