@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
-# Installs what zmpkit needs to build and test, from Debian 12's packages, and nothing else.
+# Installs what zmpkit needs from Debian 12's packages, and nothing else.
+#   scripts/setup.sh           what building and running zmpkit needs (the README's first command)
+#   scripts/setup.sh --tests   that and what only the tests, benchmarks and fuzzers use (the second)
 # Safe to run again: it installs only what is missing. Needs root (or sudo) for apt-get.
 set -euo pipefail
 
-packages=(
+# Building and running: every library the `zmpkit` executable links and every package
+# `cmake --preset release` looks for. Add a new build dependency here, one line, with what it is for.
+build_packages=(
   build-essential cmake ninja-build pkg-config  # toolchain: GCC 12, CMake 3.25, Ninja
   libeigen3-dev                                 # linear algebra
   libfmt-dev                                    # formatting (GCC 12 has no std::format)
@@ -17,18 +21,29 @@ packages=(
   libfast-float-dev                             # fast number parsing in the importers
   libcairo2-dev fonts-dejavu-core               # figures: 2-D vector graphics with real fonts (PNG, PDF, SVG)
   libpng-dev                                    # PNGs written fast (zlib level 3, one filter)
-  poppler-utils                                 # tests: pdffonts checks the figures' PDFs embed no Type 3 font
   libosmesa6-dev                                # the robot in 3D, rendered offscreen (OSMesa)
   libavcodec-dev libavformat-dev libavutil-dev  # H.264 MP4 video (FFmpeg's libraries, libx264)
   libopencv-core-dev libopencv-imgproc-dev      # compositing video frames; PSNR/SSIM of golden images
-  ffmpeg                                        # tests: ffprobe checks the videos' frame count and duration
-  libgtest-dev libgmock-dev libbenchmark-dev    # tests and benchmarks
-  clang libclang-rt-14-dev                      # libFuzzer targets of the importers (scripts/run-fuzzers.sh)
   libx11-dev                                    # zmpkit view's window (Xlib; viewer/x11_window.cpp only)
+  libgtest-dev libgmock-dev libbenchmark-dev    # configuring: the release preset finds GoogleTest and Benchmark (headers + static libs, small)
+)
+
+# Only the tests, benchmarks and fuzzers: tools they run, none of them linked into zmpkit.
+test_packages=(
+  poppler-utils                                 # tests: pdffonts checks the figures' PDFs embed no Type 3 font
+  ffmpeg                                        # tests: ffprobe checks the videos' frame count and duration
+  clang libclang-rt-14-dev                      # libFuzzer targets of the importers (scripts/run-fuzzers.sh)
   xvfb xdotool x11-apps                         # tests: the viewer under a virtual X server, keys typed by xdotool, xwd screenshots
   chromium chromium-driver python3              # tests: the report's site checked in headless Chromium (WebDriver, tests/reports/browser_check.py)
   bc time                                       # bench/report_bench.sh: timing the report runs
 )
+
+packages=("${build_packages[@]}")
+case "${1:-}" in
+  "") ;;
+  --tests) packages+=("${test_packages[@]}") ;;
+  *) echo "usage: scripts/setup.sh [--tests]   (--tests: also what the tests, benchmarks and fuzzers use)" >&2; exit 2 ;;
+esac
 
 missing=()
 for package in "${packages[@]}"; do
