@@ -1,11 +1,12 @@
 # The zmpkit command line: thin verbs over zmpkit::core.
 add_executable(zmpkit_cli
   main.cpp
+  overview.cpp  # zmpkit alone: the verbs and the exit codes
   exit_codes.cpp
   model_info.cpp
   info.cpp export.cpp  # zmpkit info / export (importers)
   simulate.cpp  # zmpkit simulate (samples/sim)
-  analyze.cpp analysis_options.cpp  # zmpkit analyze (lib/analysis)
+  analyze.cpp analysis_summary.cpp analysis_options.cpp  # zmpkit analyze (lib/analysis)
   figures.cpp  # zmpkit figures (lib/render)
   video.cpp  # zmpkit video (lib/render)
   view.cpp  # zmpkit view (viewer/)

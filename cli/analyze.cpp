@@ -1,6 +1,7 @@
-// `zmpkit analyze TRIAL --out DIR [--json]`: both ZMPs, contact, phases, support polygons, flags
-// and comparisons of one trial (lib/analysis), written as CSV and JSON. The analysis settings are
-// shared with the other analysing verbs (analysis_options.h); the user guide lists them.
+// `zmpkit analyze TRIAL [--out DIR] [--verbose] [--json]`: both ZMPs, contact, phases, support
+// polygons, flags and comparisons of one trial (lib/analysis), written as CSV and JSON. It prints the
+// numbers that matter first (analysis_summary.h), every comparison only when asked. The analysis
+// settings are shared with the other analysing verbs (analysis_options.h); the user guide lists them.
 
 #include <memory>
 #include <string>
@@ -8,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "analysis_options.h"
+#include "analysis_summary.h"
 #include "exit_codes.h"
 #include "verbs.h"
 #include "zmpkit/analysis/analysis_output.h"
@@ -19,21 +21,9 @@ struct AnalyzeCommand {
   AnalysisCommandLine analysis;
   std::string out;
   bool json{false};
+  bool verbose{false};
   bool strict{false};
 };
-
-void PrintSummary(const ZmpAnalysis& analysis) {
-  fmt::print("{}: {} samples at {:g} Hz, {} feet\n", analysis.trial_name, analysis.t.size(), 1.0 / analysis.dt,
-             analysis.feet.size());
-  for (const Comparison& cmp : analysis.comparisons) {
-    if (cmp.scope != "all" || cmp.planar.samples == 0) continue;
-    fmt::print("  {:<22} vs {:<16} RMS {:7.2f} mm (x {:6.2f}, y {:6.2f}) over {} samples\n", cmp.a, cmp.b,
-               cmp.planar.rms * 1e3, cmp.x.rms * 1e3, cmp.y.rms * 1e3, cmp.planar.samples);
-  }
-  for (const SanityCheck& s : analysis.sanity) {
-    fmt::print("  check {:<28} {} ({:.4g})\n", s.name, s.passed ? "ok" : "FAILED", s.value);
-  }
-}
 
 int RunAnalyze(const AnalyzeCommand& c) {
   int exit_code = kSuccess;
@@ -48,7 +38,10 @@ int RunAnalyze(const AnalyzeCommand& c) {
   if (c.json) {
     fmt::print("{}\n", SummaryJson(*analysis));
   } else {
-    PrintSummary(*analysis);
+    fmt::print("{}", SummaryBlock(*analysis));
+    if (c.verbose) fmt::print("{}", ComparisonTable(*analysis));
+    const std::string where = c.out.empty() ? "metrics.json with --out DIR" : c.out + "/metrics.json";
+    fmt::print("{}every number: {}\n", c.verbose ? "" : "every comparison and check: --verbose; ", where);
   }
   bool sane = true;
   for (const SanityCheck& s : analysis->sanity) sane = sane && s.passed;
@@ -63,6 +56,7 @@ void RegisterAnalyzeVerb(CLI::App& app, VerbRunner& runner) {
   AddAnalysisOptions(cmd, c->analysis);
   cmd->add_option("--out", c->out, "Write series.csv, events.csv, intervals.csv, sweep.csv and metrics.json here");
   cmd->add_flag("--json", c->json, "Print a JSON summary on stdout");
+  cmd->add_flag("-v,--verbose", c->verbose, "After the summary, print every comparison and check");
   cmd->add_flag("--strict", c->strict, "Exit with 1 when a sanity check fails");
   cmd->callback([c, &runner] { runner = [c] { return RunAnalyze(*c); }; });
 }

@@ -1,5 +1,7 @@
-// `zmpkit export TRIAL --out DIR`: any trial zmpkit reads, written as zmpkit's own CSV + manifest
-// (docs/formats.md); importing DIR gives back the same trial, bit for bit.
+// `zmpkit export TRIAL --out DIR [--with-model]`: any trial zmpkit reads, written as zmpkit's own CSV +
+// manifest (docs/formats.md); importing DIR gives back the same trial, bit for bit. With --with-model
+// the robot model and the files it refers to are copied into DIR/model/ and the manifest names that
+// copy, so DIR analyses wherever it is moved.
 
 #include <optional>
 #include <string>
@@ -10,6 +12,7 @@
 #include "verbs.h"
 #include "zmpkit/io/export.h"
 #include "zmpkit/io/importer.h"
+#include "zmpkit/io/model_bundle.h"
 
 namespace zmpkit::cli {
 
@@ -21,7 +24,50 @@ struct ExportOptions {
   std::string out;
   std::string format;
   std::string model;
+  bool with_model{false};
 };
+
+// The trial with its model's file now the copy in `out` (so the manifest names the copy), or
+// nullopt after the copy failed (diagnostics printed).
+std::optional<Trial> WithBundledModel(const Trial& trial, const std::string& out) {
+  CollectingSink sink;
+  std::optional<std::filesystem::path> copied;
+  if (!trial.model()) {
+    sink.Error(out, 0, 0, "--with-model: the trial has no robot model to copy (give one with --model)");
+  } else {
+    copied = BundleModel(*trial.model(), out, sink);
+  }
+  std::optional<Trial> moved;
+  if (copied) {
+    auto model = std::make_shared<RobotModel>(*trial.model());
+    model->source_path = copied->string();
+    TrialBuilder builder(trial.name());
+    builder.SetTime(trial.time()).SetModel(std::move(model)).SetSettings(trial.settings());
+    for (const Channel& channel : trial.channels()) builder.AddChannel(channel);
+    moved = builder.Build(sink, out);
+  }
+  PrintDiagnostics(sink);
+  return moved;
+}
+
+int RunExport(const ExportOptions& options) {
+  std::optional<ImportedTrial> imported = ImportForCli(options.path, options.format, options.model);
+  if (!imported) return kBadInput;
+  std::optional<Trial> bundled;
+  if (options.with_model) {
+    bundled = WithBundledModel(imported->trial, options.out);
+    if (!bundled) return imported->trial.model() ? kOutputFailed : kBadInput;
+  }
+  const Trial& trial = bundled ? *bundled : imported->trial;
+  CollectingSink sink;
+  const bool ok = ExportTrial(trial, options.out, sink);
+  PrintDiagnostics(sink);
+  if (!ok) return kOutputFailed;
+  fmt::print("wrote {}/trial.yaml and trial.csv ({} samples, {} channels){}\n", options.out, trial.size(),
+             trial.channels().size(), bundled ? fmt::format(", the model as {}", trial.model()->source_path) : "");
+  return kSuccess;
+}
+
 }  // namespace
 
 void RegisterExportVerb(CLI::App& app, VerbRunner& runner) {
@@ -31,19 +77,9 @@ void RegisterExportVerb(CLI::App& app, VerbRunner& runner) {
   command->add_option("--out", options->out, "The folder to write trial.csv and trial.yaml into")->required();
   command->add_option("--format", options->format, "Force an importer");
   command->add_option("--model", options->model, "A robot model for joint and sensor names");
-  command->callback([options, &runner] {
-    runner = [options] {
-      std::optional<ImportedTrial> imported = ImportForCli(options->path, options->format, options->model);
-      if (!imported) return static_cast<int>(kBadInput);
-      CollectingSink sink;
-      const bool ok = ExportTrial(imported->trial, options->out, sink);
-      PrintDiagnostics(sink);
-      if (!ok) return static_cast<int>(kOutputFailed);
-      fmt::print("wrote {}/trial.yaml and trial.csv ({} samples, {} channels)\n", options->out, imported->trial.size(),
-                 imported->trial.channels().size());
-      return static_cast<int>(kSuccess);
-    };
-  });
+  command->add_flag("--with-model", options->with_model,
+                    "Copy the robot model and its meshes into DIR/model/ and name that copy in trial.yaml");
+  command->callback([options, &runner] { runner = [options] { return RunExport(*options); }; });
 }
 
 }  // namespace zmpkit::cli

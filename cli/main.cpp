@@ -15,11 +15,9 @@ int main(int argc, char** argv) {
   CLI::App app{
       "zmpkit: ZMP analysis of biped walking experiments.\n"
       "Reads robot models (OpenHRP VRML97, URDF, MJCF) and walking logs, computes the reference\n"
-      "ZMP (from the motion) and the actual ZMP (from foot force/torque sensors), and compares them.\n"
-      "Exit codes: 0 success, 1 a quality gate failed, 2 usage error, 3 bad or unreadable input,\n"
-      "4 output not writable, 5 no display for a window (zmpkit view), 6 some trials failed and a gate failed\n"
-      "(zmpkit report), 70 internal error.",
+      "ZMP (from the motion) and the actual ZMP (from foot force/torque sensors), and compares them.",
       "zmpkit"};
+  app.footer("Exit codes:\n" + ExitCodesText());
   app.set_version_flag("--version", std::string("zmpkit ") + ZMPKIT_VERSION);
   app.require_subcommand(1);
   app.fallthrough(false);
@@ -34,6 +32,12 @@ int main(int argc, char** argv) {
   RegisterViewVerb(app, runner);
   RegisterReportVerb(app, runner);
 
+  // No arguments at all: what there is to run, rather than CLI11's "A subcommand is required".
+  // Still exit code 2: no verb was given, and a script that forgot one must not pass.
+  if (argc <= 1) {
+    fmt::print("{}", VerbOverview(app));
+    return kUsage;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -2,6 +2,7 @@
 // Each verb registers its subcommand on the app and returns the function that runs it.
 
 #include <functional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -18,5 +19,10 @@ void RegisterFiguresVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit figur
 void RegisterVideoVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit video` (video.cpp, lib/render)
 void RegisterViewVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit view` (view.cpp, viewer/)
 void RegisterReportVerb(CLI::App& app, VerbRunner& runner);  ///< `zmpkit report` (report.cpp, reports/)
+
+/// `zmpkit` alone: every registered verb on one line with its description, then the exit codes (overview.cpp).
+std::string VerbOverview(CLI::App& app);
+/// The exit codes, one per line (docs/user-guide.md, "Exit codes"); also `zmpkit --help`'s footer.
+std::string ExitCodesText();
 
 }  // namespace zmpkit::cli

@@ -47,6 +47,9 @@ zmpkit_add_test(io_test SOURCES io/text_table_test.cpp io/hrpsys_test.cpp io/csv
 target_include_directories(io_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/io's private headers
 zmpkit_add_test(io_cli_test SOURCES cli/io_cli_test.cpp)
 add_dependencies(io_cli_test zmpkit_cli)
+zmpkit_add_test(model_bundle_test SOURCES io/model_bundle_test.cpp)  # export --with-model's copy of a model
+zmpkit_add_test(trial_travel_cli_test SOURCES cli/trial_travel_cli_test.cpp)  # copied and exported trials
+add_dependencies(trial_travel_cli_test zmpkit_cli)
 
 # sim: the sample simulator
 zmpkit_add_test(sim_test SOURCES sim/leg_ik_test.cpp sim/preview_control_test.cpp sim/footstep_plan_test.cpp

@@ -14,6 +14,7 @@ target_sources(zmpkit_core PRIVATE
   line_reader.cpp
   manifest.cpp
   manifest_importer.cpp
+  model_bundle.cpp  # export --with-model: the model's files copied beside the trial
   openhrp_log_importer.cpp
   registry.cpp
   table_stream.cpp

@@ -228,7 +228,11 @@ std::optional<Manifest> ReadManifest(const std::filesystem::path& path, Diagnost
     if (root["robot"]) {
       const YAML::Node robot = root["robot"];
       const YAML::Node model = robot.IsMap() ? robot["model"] : robot;
-      if (model) manifest.robot = folder / reader.String(model, "robot");
+      if (model) {
+        manifest.robot_as_written = reader.String(model, "robot");
+        manifest.robot = folder / manifest.robot_as_written;
+        manifest.robot_line = Reader::Line(model);
+      }
     }
     if (const YAML::Node s = root["settings"]) {
       if (s["gravity"]) manifest.settings.gravity = reader.Number(s["gravity"], "gravity");

@@ -65,7 +65,9 @@ struct Manifest {
   std::string name;
   std::string format{"zmpkit_csv"};
   std::filesystem::path input;  ///< for other formats: the file or base they read
-  std::filesystem::path robot;
+  std::filesystem::path robot;  ///< resolved against the manifest's folder
+  std::string robot_as_written;  ///< the `robot:` value as the manifest spells it
+  int robot_line{0};
   TrialSettings settings;
   std::optional<double> gap_factor;
   std::map<std::string, std::string> ports;

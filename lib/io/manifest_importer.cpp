@@ -31,6 +31,25 @@ bool HasManifestKey(std::span<const std::byte> head) {
   return text.starts_with("zmpkit_trial:") || text.find("\nzmpkit_trial:") != std::string_view::npos;
 }
 
+// The manifest's `robot:` names a file that is there; otherwise an error at its line saying where
+// it was looked for (a relative path is read from the manifest's folder, so a trial copied away
+// from its robot loses it) and how to give the model instead.
+bool ModelFileExists(const Manifest& manifest, DiagnosticSink& sink) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(manifest.robot, ec)) return true;
+  const std::filesystem::path absolute = std::filesystem::absolute(manifest.robot, ec).lexically_normal();
+  const std::string where =
+      std::filesystem::path(manifest.robot_as_written).is_absolute()
+          ? fmt::format("looked at {}", absolute.string())
+          : fmt::format("looked at {}, relative to the manifest's folder {}", absolute.string(),
+                        std::filesystem::absolute(manifest.path.parent_path(), ec).lexically_normal().string());
+  sink.Error(manifest.path.string(), manifest.robot_line, 0,
+             fmt::format("robot model \"{}\" not found: {}; give the model with --model FILE, or export the trial "
+                         "with its model (zmpkit export --with-model) so that it travels with it",
+                         manifest.robot_as_written, where));
+  return false;
+}
+
 char Delimiter(const std::string& spelling) {
   if (spelling == "whitespace") return kWhitespace;
   if (spelling == "\\t") return '\t';
@@ -62,6 +81,9 @@ class ManifestImporter final : public Importer {
     resolved.settings = manifest->settings;
     for (const auto& [port, role] : manifest->ports) resolved.port_roles.emplace(port, role);
     const std::filesystem::path model_path = !options.model.empty() ? options.model : manifest->robot;
+    if (!options.loaded_model && options.model.empty() && !model_path.empty() && !ModelFileExists(*manifest, sink)) {
+      return std::nullopt;
+    }
     if (!options.loaded_model && !model_path.empty()) {
       std::optional<RobotModel> model = LoadRobotModel(model_path, ModelLoadOptions{}, sink);
       if (!model) return std::nullopt;

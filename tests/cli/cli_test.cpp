@@ -30,6 +30,28 @@ TEST(CliTest, HelpListsTheVerbsAndExitCodes) {
   EXPECT_NE(info.out.find("FILE"), std::string::npos);
 }
 
+TEST(CliTest, NoArgumentsListsEveryVerbOnALineAndTheExitCodes) {
+  const CliRun run = RunCli("");
+  EXPECT_EQ(run.exit_code, 2);  // no verb given: a usage error, as documented
+  EXPECT_EQ(run.out.find("A subcommand is required"), std::string::npos) << run.out;
+  for (const char* verb : {"model info", "info", "export", "simulate", "analyze", "figures", "video", "view", "report"}) {
+    // "  VERB  description" on one line of its own.
+    const std::string start = std::string("\n  ") + verb + "  ";
+    const std::size_t at = run.out.find(start);
+    ASSERT_NE(at, std::string::npos) << verb << " not listed in\n" << run.out;
+    const std::size_t end = run.out.find('\n', at + 1);
+    const std::string line = run.out.substr(at + 1, end - at - 1);
+    EXPECT_NE(line.find_first_not_of(' ', 2 + std::string(verb).size()), std::string::npos) << "no description: " << line;
+  }
+  EXPECT_EQ(run.out.find("\n  model  "), std::string::npos) << "the group is listed by its verbs";
+  const std::size_t codes = run.out.find("Exit codes:\n");
+  ASSERT_NE(codes, std::string::npos) << run.out;
+  for (const char* code : {"  0   success", "  1   ", "  2   usage error", "  3   ", "  4   ", "  5   ", "  6   ",
+                           "  70  internal error"}) {
+    EXPECT_NE(run.out.find(code, codes), std::string::npos) << code;
+  }
+}
+
 TEST(CliTest, VersionPrints) {
   const CliRun run = RunCli("--version");
   EXPECT_EQ(run.exit_code, 0);
