@@ -186,8 +186,8 @@ void RegisterModelVerbs(CLI::App& app, VerbRunner& runner) {
   auto options = std::make_shared<ModelInfoOptions>();
   CLI::App* info = model->add_subcommand(
       "info",
-      "Print a model's name, total mass, DOF, joints in order with axis and limits, sensors with parent "
-      "link and pose, soles with their polygon, and the CoM at the zero configuration");
+      "Describe a robot model: its name, total mass, DOF, joints in order with axis and limits, sensors with "
+      "parent link and pose, soles with their polygon, and the CoM at the zero configuration");
   info->add_option("FILE", options->path, "Model file: .wrl (OpenHRP VRML97), .urdf, or .xml (MJCF)")
       ->required();
   info->add_flag("--json", options->json, "Print JSON on stdout instead of text (diagnostics stay on stderr)");

@@ -14,11 +14,13 @@
 namespace zmpkit::cli {
 namespace {
 
-// The first line of a description, without a trailing period: a verb's line stays one line.
-std::string FirstLine(const std::string& text) {
-  std::string line = text.substr(0, text.find('\n'));
-  if (!line.empty() && line.back() == '.') line.pop_back();
-  return line;
+// A description's head: up to its first line break, colon or sentence end, so a verb's line stays
+// one line (the whole description is in `zmpkit VERB --help`).
+std::string Head(const std::string& text) {
+  std::size_t end = std::min({text.find('\n'), text.find(':'), text.find(". ")});
+  std::string head = text.substr(0, end);
+  if (!head.empty() && head.back() == '.') head.pop_back();
+  return head;
 }
 
 }  // namespace
@@ -39,9 +41,9 @@ std::string VerbOverview(CLI::App& app) {
   std::vector<std::pair<std::string, std::string>> verbs;
   for (CLI::App* verb : app.get_subcommands([](CLI::App*) { return true; })) {
     const std::vector<CLI::App*> inner = verb->get_subcommands([](CLI::App*) { return true; });
-    if (inner.empty()) verbs.emplace_back(verb->get_name(), FirstLine(verb->get_description()));
+    if (inner.empty()) verbs.emplace_back(verb->get_name(), Head(verb->get_description()));
     for (CLI::App* sub : inner) {
-      verbs.emplace_back(verb->get_name() + " " + sub->get_name(), FirstLine(sub->get_description()));
+      verbs.emplace_back(verb->get_name() + " " + sub->get_name(), Head(sub->get_description()));
     }
   }
   std::size_t width = 0;
