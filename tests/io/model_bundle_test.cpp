@@ -2,10 +2,10 @@
 // format's references found by the loader's own rules, the copy laid out so the references still
 // resolve, and the copy loading as the same model from its new place.
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -98,21 +98,22 @@ TEST(ModelBundle, UrdfSolesInTheRsdfFolderTravelWithIt) {
 }
 
 TEST(ModelBundle, MjcfMeshFilesUnderTheCompilersMeshdirAreCopied) {
-  // An MJCF naming a mesh file through <compiler meshdir>, made here: a closed tetrahedron (MuJoCo's
-  // compiler needs a volume), faces counter-clockwise seen from outside.
+  // An MJCF naming a mesh file through <compiler meshdir>, made here: a closed tetrahedron as binary
+  // STL (MuJoCo's compiler reads no ASCII STL and needs a volume), faces counter-clockwise from outside.
   const fs::path dir = testing::FreshTempDir("bundle_mjcf_source");
   fs::create_directories(dir / "robot/assets");
-  std::ofstream stl(dir / "robot/assets/foot.stl");
-  stl << "solid tetra\n";
-  for (const char* face : {"0 0 0  0 100 0  100 0 0", "0 0 0  100 0 0  0 0 100", "0 0 0  0 0 100  0 100 0",
-                           "100 0 0  0 100 0  0 0 100"}) {
-    double v[9];
-    std::istringstream(face) >> v[0] >> v[1] >> v[2] >> v[3] >> v[4] >> v[5] >> v[6] >> v[7] >> v[8];
-    stl << "facet normal 0 0 0\nouter loop\n";
-    for (int i = 0; i < 3; ++i) stl << "vertex " << v[3 * i] << ' ' << v[3 * i + 1] << ' ' << v[3 * i + 2] << '\n';
-    stl << "endloop\nendfacet\n";
+  std::ofstream stl(dir / "robot/assets/foot.stl", std::ios::binary);
+  const float faces[4][9] = {{0, 0, 0, 0, 100, 0, 100, 0, 0}, {0, 0, 0, 100, 0, 0, 0, 0, 100},
+                             {0, 0, 0, 0, 0, 100, 0, 100, 0}, {100, 0, 0, 0, 100, 0, 0, 0, 100}};
+  const std::string header(80, ' ');
+  const std::uint32_t count = 4;
+  stl.write(header.data(), 80).write(reinterpret_cast<const char*>(&count), 4);
+  for (const auto& face : faces) {
+    const float normal[3] = {0, 0, 0};
+    const std::uint16_t attributes = 0;
+    stl.write(reinterpret_cast<const char*>(normal), sizeof normal).write(reinterpret_cast<const char*>(face), sizeof face);
+    stl.write(reinterpret_cast<const char*>(&attributes), 2);
   }
-  stl << "endsolid tetra\n";
   stl.close();
   std::ofstream(dir / "robot/one.xml") << R"(<mujoco model="one">
   <compiler meshdir="assets"/>
