@@ -13,7 +13,7 @@ build_packages=(
   libfmt-dev                                    # formatting (GCC 12 has no std::format)
   libcli11-dev                                  # the command line
   nlohmann-json3-dev                            # JSON output
-  libmujoco-dev                                 # MJCF models (MuJoCo's compiler) and the kinematics oracle
+  libmujoco-dev                                 # the sample simulator (zmpkit simulate); the MJCF reader's oracle in the tests
   libqhull-dev libgl-dev libopengl-dev libglx-dev  # what MuJoCo's CMake config asks for (qhull headers, OpenGL)
   liburdfdom-dev                                # URDF models
   libtinyxml2-dev                               # line numbers for URDF diagnostics
