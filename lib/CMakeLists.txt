@@ -3,6 +3,8 @@
 
 # tinyxml2 (libtinyxml2-dev) gives the URDF/MJCF loaders line numbers and the rsdf sole reader.
 find_package(tinyxml2 CONFIG REQUIRED)
+# libsdformat 12 (libsdformat-dev) reads SDF models and resolves their poses.
+find_package(sdformat12 REQUIRED)
 
 add_library(zmpkit_core)
 add_library(zmpkit::core ALIAS zmpkit_core)
@@ -40,6 +42,9 @@ target_sources(zmpkit_core PRIVATE
   model/urdf/console_capture.cpp
   model/urdf/sole_support.cpp
   model/urdf/xml_support.cpp
+  # model/: SDFormat (libsdformat)
+  model/sdf_loader.cpp
+  model/sdf/console_capture.cpp
 )
 
 target_include_directories(zmpkit_core PUBLIC
@@ -48,7 +53,7 @@ target_include_directories(zmpkit_core PUBLIC
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(zmpkit_core
   PUBLIC Eigen3::Eigen fmt::fmt zmpkit_build_flags
-  PRIVATE mujoco::mujoco urdfdom::urdfdom_model tinyxml2::tinyxml2)
+  PRIVATE mujoco::mujoco urdfdom::urdfdom_model tinyxml2::tinyxml2 sdformat12::sdformat12)
 add_subdirectory(io)  # importers, manifests, export (lib/io/CMakeLists.txt)
 add_subdirectory(analysis)  # ZMPs, filters, contact, support polygons, metrics (lib/analysis/CMakeLists.txt)
 add_subdirectory(render)  # zmpkit::render: the figure set and the cairo renderer (lib/render/CMakeLists.txt)

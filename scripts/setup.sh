@@ -13,6 +13,7 @@ packages=(
   libqhull-dev libgl-dev libopengl-dev libglx-dev  # what MuJoCo's CMake config asks for (qhull headers, OpenGL)
   liburdfdom-dev                                # URDF models
   libtinyxml2-dev                               # line numbers for URDF diagnostics
+  libsdformat-dev                               # SDF models (libsdformat 12: parsing, pose resolution)
   libyaml-cpp-dev                               # trial manifests
   libfast-float-dev                             # fast number parsing in the importers
   libcairo2-dev fonts-dejavu-core               # figures: 2-D vector graphics with real fonts (PNG, PDF, SVG)

@@ -38,6 +38,11 @@ zmpkit_add_test(urdf_loader_test SOURCES model/urdf_loader_test.cpp LIBS console
 zmpkit_add_test(mjcf_loader_test SOURCES model/mjcf_loader_test.cpp LIBS mujoco::mujoco)
 zmpkit_add_test(kinematics_oracle_test SOURCES model/kinematics_oracle_test.cpp LIBS mujoco::mujoco)
 
+# SDF loader tests (libsdformat), with the URDF loader against libsdformat's URDF conversion
+zmpkit_add_test(sdf_loader_test SOURCES model/sdf_loader_test.cpp)
+target_include_directories(sdf_loader_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/model/sdf's private header
+add_dependencies(sdf_loader_test zmpkit_cli)
+
 # Sample robot: VRML, URDF and MJCF twins agree
 zmpkit_add_test(sample_robot_twins_test SOURCES model/sample_robot_twins_test.cpp)
 

@@ -13,6 +13,7 @@ std::string_view ToString(ModelFormat format) {
     case ModelFormat::kVrml: return "vrml";
     case ModelFormat::kUrdf: return "urdf";
     case ModelFormat::kMjcf: return "mjcf";
+    case ModelFormat::kSdf: return "sdf";
   }
   return "vrml";
 }
@@ -62,6 +63,7 @@ std::optional<ModelFormat> DetectModelFormat(const std::filesystem::path& path, 
   const std::string root = FirstXmlElement(head);
   if (root == "robot") return ModelFormat::kUrdf;
   if (root == "mujoco") return ModelFormat::kMjcf;
+  if (root == "sdf") return ModelFormat::kSdf;
 
   // Then by extension, so a file with a damaged head still reaches its loader, which says what
   // is wrong with it far better than "unknown format".
@@ -69,10 +71,12 @@ std::optional<ModelFormat> DetectModelFormat(const std::filesystem::path& path, 
   if (extension == ".wrl" || extension == ".vrml") return ModelFormat::kVrml;
   if (extension == ".urdf") return ModelFormat::kUrdf;
   if (extension == ".xml" || extension == ".mjcf") return ModelFormat::kMjcf;
+  if (extension == ".sdf" || extension == ".world") return ModelFormat::kSdf;
 
   sink.Error(path.string(), 1, 1,
              fmt::format("cannot tell the model format: expected a '#VRML V2.0' header, a <robot> "
-                         "(URDF) or <mujoco> (MJCF) root element, or a .wrl/.urdf/.xml extension"));
+                         "(URDF), <mujoco> (MJCF) or <sdf> (SDFormat) root element, or a "
+                         ".wrl/.urdf/.xml/.sdf extension"));
   return std::nullopt;
 }
 
@@ -84,6 +88,7 @@ std::optional<RobotModel> LoadRobotModel(const std::filesystem::path& path, cons
     case ModelFormat::kVrml: return LoadVrmlModel(path, options, sink);
     case ModelFormat::kUrdf: return LoadUrdfModel(path, options, sink);
     case ModelFormat::kMjcf: return LoadMjcfModel(path, options, sink);
+    case ModelFormat::kSdf: return LoadSdfModel(path, options, sink);
   }
   return std::nullopt;
 }
