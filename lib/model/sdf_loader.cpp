@@ -26,8 +26,8 @@
 //    ball = three revolute joints `<name>_x`, `_y`, `_z` about the joint frame's axes (a note says
 //    so: a log must give those three angles); gearbox couples two joints and is no tree edge (a
 //    note); screw couples rotation and translation, which zmpkit cannot express (an error: write
-//    it as a revolute or a prismatic joint). Limits at ±1e16 (SDF's defaults) and negative
-//    effort/velocity limits are "none" (NaN).
+//    it as a revolute or a prismatic joint). Limits at ±1e16 (SDF's defaults) and negative or
+//    infinite effort/velocity limits are "none" (NaN).
 //  - Errors where the tree cannot be known: a link that is the child of two joints (a loop),
 //    links not joined to the base (several free bodies), several joints to `world`.
 //  - Inertials: mass, the CoM (<inertial><pose>), the inertia rotated from the inertial frame into
@@ -103,6 +103,7 @@ struct JointEntry {
   const sdf::Joint* joint{nullptr};
   std::string parent;  // scoped body name, or "world"
   std::string child;
+  std::string scope;    // "" or "outer::inner::": the model the joint is written in
   RigidTransform X_MJ;  // the joint frame in the top model's frame at q = 0
   int line{0};
   int parent_body{-1};
@@ -141,6 +142,7 @@ class SdfReader {
   std::vector<VisualShape> Shapes(const Body& body, bool visuals);
   std::string ResolveMesh(const sdf::Mesh& mesh);
   void AddSensors(RobotModel& model);
+  std::optional<RigidTransform> JointSensorPose(const JointEntry& entry, const sdf::Sensor& sensor, int line);
   void AddSoles(RobotModel& model);
 
   fs::path path_;
@@ -327,6 +329,7 @@ void SdfReader::Collect(const sdf::Model& model, const std::string& scope, const
     entry.parent = parent == "world" ? parent : scope + parent;
     entry.child = scope + child;
     entry.X_MJ = X_TM * ToTransform(pose);
+    entry.scope = scope;
     joints_.push_back(std::move(entry));
   }
   for (uint64_t i = 0; i < model.ModelCount(); ++i) {
@@ -494,8 +497,9 @@ std::optional<std::vector<Segment>> SdfReader::Segments(const JointEntry& entry)
       if (std::abs(axis->Lower()) < kSdfNoLimit) s.lower = axis->Lower();
       if (std::abs(axis->Upper()) < kSdfNoLimit) s.upper = axis->Upper();
     }
-    if (axis->MaxVelocity() >= 0.0) s.velocity_limit = axis->MaxVelocity();
-    if (axis->Effort() >= 0.0) s.effort_limit = axis->Effort();
+    // Not enforced: negative (the spec's default -1) or infinite (the DOM's default).
+    if (axis->MaxVelocity() >= 0.0 && std::isfinite(axis->MaxVelocity())) s.velocity_limit = axis->MaxVelocity();
+    if (axis->Effort() >= 0.0 && std::isfinite(axis->Effort())) s.effort_limit = axis->Effort();
     return s;
   };
   std::vector<Segment> segments;
@@ -815,6 +819,33 @@ std::string SdfReader::ResolveMesh(const sdf::Mesh& mesh) {
   return (it->second / inside).lexically_normal().string();
 }
 
+std::optional<RigidTransform> SdfReader::JointSensorPose(const JointEntry& entry, const sdf::Sensor& sensor,
+                                                         int line) {
+  // libsdformat 12 gives a joint's sensors no pose graph (Resolve fails), so the sensor's
+  // <pose relative_to> is resolved here: the joint frame by default, else a link or joint of the
+  // joint's model (frames are not resolved here: an error says so).
+  const RigidTransform raw = ToTransform(sensor.RawPose());
+  const std::string& relative_to = sensor.PoseRelativeTo();
+  if (relative_to.empty() || relative_to == entry.joint->Name()) return entry.X_MJ * raw;
+  const std::string scoped = entry.scope + relative_to;
+  if (const auto it = body_index_.find(scoped); it != body_index_.end()) return bodies_[it->second].X_ML * raw;
+  for (const JointEntry& other : joints_) {
+    if (other.name == scoped) return other.X_MJ * raw;
+  }
+  if (relative_to == "__model__") {
+    ignition::math::Pose3d pose;
+    if (entry.joint->SemanticPose().Resolve(pose, "__model__").empty()) {
+      return entry.X_MJ * ToTransform(pose).inverse() * raw;  // the joint's model frame in the top's
+    }
+  }
+  report_.Error(line, sensor.Name(),
+                fmt::format("sensor '{}': its <pose relative_to=\"{}\"> names no link or joint of the model "
+                            "(libsdformat 12 does not resolve a joint sensor's pose); expected the pose relative "
+                            "to the joint (no relative_to), a link or a joint",
+                            sensor.Name(), relative_to));
+  return std::nullopt;
+}
+
 void SdfReader::AddSensors(RobotModel& model) {
   std::vector<std::string> skipped;
   auto add = [&](const sdf::Sensor& sensor, int link, const RigidTransform& X_LS, int line) {
@@ -839,20 +870,11 @@ void SdfReader::AddSensors(RobotModel& model) {
         skipped.push_back(fmt::format("{} ({})", sensor.Name(), sensor.TypeStr()));
         continue;
       }
-      ignition::math::Pose3d pose;
-      if (const sdf::Errors e = sensor.SemanticPose().Resolve(pose, "__model__"); !e.empty()) {
-        report_.Error(line, sensor.Name(),
-                      fmt::format("the pose of sensor '{}' cannot be resolved: {}", sensor.Name(), ErrorText(e)));
-        continue;
-      }
-      // The sensor pose was resolved in the joint's own model scope: bring it to the top model.
-      const RigidTransform X_TJ = entry.X_MJ;
-      ignition::math::Pose3d joint_pose;
-      entry.joint->SemanticPose().Resolve(joint_pose, "__model__");
-      const RigidTransform X_MS = X_TJ * ToTransform(joint_pose).inverse() * ToTransform(pose);
+      const std::optional<RigidTransform> X_MS = JointSensorPose(entry, sensor, line);
+      if (!X_MS) continue;
       const Body& child = bodies_[entry.child_body];
       const int link = model.FindLink(child.name);
-      RigidTransform X_LS = child.X_ML.inverse() * X_MS;
+      RigidTransform X_LS = child.X_ML.inverse() * *X_MS;
       const sdf::ForceTorque* ft = sensor.ForceTorqueSensor();
       const sdf::ForceTorqueFrame frame = ft != nullptr ? ft->Frame() : sdf::ForceTorqueFrame::CHILD;
       if (frame == sdf::ForceTorqueFrame::CHILD || frame == sdf::ForceTorqueFrame::INVALID) {

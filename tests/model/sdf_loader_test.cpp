@@ -3,6 +3,7 @@
 // URDF loader against libsdformat's own URDF->SDF conversion (zmpbot's committed fixture, and
 // JVRC-1 and iCub converted at test time), broken files, and `zmpkit model info`.
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -297,7 +298,7 @@ TEST_P(SdfBroken, GivesAnErrorAtItsLine) {
   EXPECT_FALSE(LoadRobotModel(path, {}, sink).has_value());
   const Diagnostic* error = FindDiagnostic(sink, Severity::kError, c.fragment);
   ASSERT_NE(error, nullptr) << AllDiagnostics(sink);
-  EXPECT_EQ(error->file, path.string());
+  EXPECT_EQ(error->path, path.string());
   EXPECT_EQ(error->line, LineOf(path, c.marker)) << Format(*error);
 }
 
@@ -311,8 +312,8 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCase{"two_bodies.sdf", "join each of them to the others by a joint", "<link name=\"b\""},
         BrokenCase{"loop.sdf", "link 'c' is the child of two joints, 'bc'", "<joint name=\"ac\""},
         BrokenCase{"screw.sdf", "screw joint", "<joint name=\"lead\""}),
-    [](const ::testing::TestParamInfo<BrokenCase>& info) {
-      std::string name = info.param.file.substr(0, info.param.file.find('.'));
+    [](const ::testing::TestParamInfo<BrokenCase>& param) {
+      std::string name = param.param.file.substr(0, param.param.file.find('.'));
       return name;
     });
 
@@ -347,8 +348,15 @@ void ExpectSameKinematics(const RobotModel& urdf, const RobotModel& sdf,
   EXPECT_NEAR(sdf.TotalMass(), urdf.TotalMass(), 1e-9);
   EXPECT_EQ(sdf.nq(), urdf.nq());
   EXPECT_EQ(sdf.floating_base(), urdf.floating_base());
-  // q by name: the conversion keeps the movable joints and their document order.
-  ASSERT_EQ(sdf.CoordinateNames(), urdf.CoordinateNames());
+  // q by name: the conversion keeps the movable joints, but orders them by the tree (depth first).
+  std::vector<std::string> names_u = urdf.CoordinateNames();
+  std::vector<std::string> names_s = sdf.CoordinateNames();
+  std::vector<int> to_sdf;
+  for (const std::string& name : names_u) {
+    const auto it = std::find(names_s.begin(), names_s.end(), name);
+    ASSERT_NE(it, names_s.end()) << name;
+    to_sdf.push_back(static_cast<int>(it - names_s.begin()));
+  }
   KinematicsData du = MakeKinematicsData(urdf);
   KinematicsData ds = MakeKinematicsData(sdf);
   std::mt19937 rng(5);
@@ -356,7 +364,9 @@ void ExpectSameKinematics(const RobotModel& urdf, const RobotModel& sdf,
   for (int trial = 0; trial < 10; ++trial) {
     const std::vector<double> q = trial == 0 ? std::vector<double>(urdf.nq(), 0.0) : RandomQ(urdf, rng);
     CalcForwardKinematics(urdf, X_WB, q, du);
-    CalcForwardKinematics(sdf, X_WB, q, ds);
+    std::vector<double> q_sdf(q.size());
+    for (std::size_t k = 0; k < q.size(); ++k) q_sdf[static_cast<std::size_t>(to_sdf[k])] = q[k];
+    CalcForwardKinematics(sdf, X_WB, q_sdf, ds);
     EXPECT_LE((ds.p_WCom - du.p_WCom).norm(), 1e-9) << "CoM, trial " << trial;
     int compared = 0;
     for (std::size_t i = 0; i < urdf.links.size(); ++i) {
