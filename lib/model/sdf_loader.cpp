@@ -26,8 +26,10 @@
 //    ball = three revolute joints `<name>_x`, `_y`, `_z` about the joint frame's axes (a note says
 //    so: a log must give those three angles); gearbox couples two joints and is no tree edge (a
 //    note); screw couples rotation and translation, which zmpkit cannot express (an error: write
-//    it as a revolute or a prismatic joint). Limits at ±1e16 (SDF's defaults) and negative or
-//    infinite effort/velocity limits are "none" (NaN).
+//    it as a revolute or a prismatic joint). A revolute or prismatic joint whose limits are equal
+//    is fixed at that position (a note): libsdformat writes the URDF fixed joints it keeps
+//    (<disableFixedJointLumping>) as revolute joints with limits 0 0. Limits at ±1e16 (SDF's
+//    defaults) and negative or infinite effort/velocity limits are "none" (NaN).
 //  - Errors where the tree cannot be known: a link that is the child of two joints (a loop),
 //    links not joined to the base (several free bodies), several joints to `world`.
 //  - Inertials: mass, the CoM (<inertial><pose>), the inertia rotated from the inertial frame into
@@ -119,6 +121,7 @@ struct Segment {
   double upper{kNoLimit};
   double velocity_limit{kNoLimit};
   double effort_limit{kNoLimit};
+  double locked_at{0.0};  // kFixed from a revolute/prismatic joint whose limits are equal
 };
 
 class SdfReader {
@@ -157,6 +160,7 @@ class SdfReader {
   std::map<std::string, fs::path> search_dirs_;      // model:// and package:// names; empty = not found
   std::vector<std::string> skipped_shapes_;
   std::vector<std::string> default_inertials_;
+  std::vector<std::string> locked_joints_;
 };
 
 std::optional<RobotModel> SdfReader::Load() {
@@ -464,6 +468,12 @@ bool SdfReader::LinkJoints() {
     }
     segments_.emplace(j, std::move(*segments));
   }
+  if (!locked_joints_.empty()) {
+    report_.Note(0, "",
+                 fmt::format("{} joint{} whose lower and upper limits are equal, loaded as fixed at that position: {}",
+                             locked_joints_.size(), locked_joints_.size() == 1 ? "" : "s",
+                             fmt::join(locked_joints_, ", ")));
+  }
   return report_.errors() == 0;
 }
 
@@ -496,6 +506,15 @@ std::optional<std::vector<Segment>> SdfReader::Segments(const JointEntry& entry)
     if (limited) {
       if (std::abs(axis->Lower()) < kSdfNoLimit) s.lower = axis->Lower();
       if (std::abs(axis->Upper()) < kSdfNoLimit) s.upper = axis->Upper();
+    }
+    // A single-axis joint whose limits are equal cannot move: libsdformat writes URDF fixed
+    // joints kept by <disableFixedJointLumping> so (revolute, limits 0 0). It is fixed at that
+    // position, so logs need not give it; a note lists such joints.
+    if (limited && joint.Type() != sdf::JointType::UNIVERSAL && joint.Type() != sdf::JointType::REVOLUTE2 &&
+        s.lower == s.upper) {
+      s.locked_at = s.lower;
+      s.type = JointType::kFixed;
+      locked_joints_.push_back(fmt::format("{} (line {})", entry.name, entry.line));
     }
     // Not enforced: negative (the spec's default -1) or infinite (the DOM's default).
     if (axis->MaxVelocity() >= 0.0 && std::isfinite(axis->MaxVelocity())) s.velocity_limit = axis->MaxVelocity();
@@ -683,6 +702,15 @@ void SdfReader::AddBody(int body_index, int parent, Joint joint, RobotModel& mod
         if (const auto q = q_index_.find(segments[s].name); q != q_index_.end()) link.joint.q_index = q->second;
         // The pieces of a split joint share the joint frame: the first carries X_PJ, the last X_JL.
         if (s == 0) link.joint.X_PJ = X_MP.inverse() * entry.X_MJ;
+        if (segments[s].type == JointType::kFixed && segments[s].locked_at != 0.0) {
+          // A locked joint: its frame moved to where its limits hold it.
+          const Eigen::Vector3d& axis = segments[s].axis_J;
+          const RigidTransform motion =
+              entry.joint->Type() == sdf::JointType::PRISMATIC
+                  ? RigidTransform::FromTranslation(axis * segments[s].locked_at)
+                  : RigidTransform::FromRotation(AxisAngleToRotation(axis, segments[s].locked_at));
+          link.joint.X_PJ = link.joint.X_PJ * motion;
+        }
         if (last) {
           link.joint.X_JL = entry.X_MJ.inverse() * body.X_ML;
           AddLinkContents(body, link);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <functional>
 #include <numbers>
 #include <random>
@@ -281,6 +282,97 @@ TEST(SdfLoader, WorldFileGivesItsFirstModelHingedToTheWorld) {
   EXPECT_EQ(DetectModelFormat(path, sink), ModelFormat::kSdf);
 }
 
+std::filesystem::path WriteSdf(const std::string& name, const std::string& body) {
+  const std::filesystem::path path = std::filesystem::path(::zmpkit::testing::FreshTempDir("sdf_loader_" + name)) / (name + ".sdf");
+  std::ofstream(path) << "<?xml version=\"1.0\"?>\n<sdf version=\"1.8\">\n" << body << "\n</sdf>\n";
+  return path;
+}
+
+TEST(SdfLoader, ParentFrameSensorsBallJointsAndDefaultInertialsAreReported) {
+  const auto path = WriteSdf("ball", R"(<model name="m">
+  <pose>0 0 1 0 0 0</pose>
+  <link name="a"><inertial><mass>1</mass></inertial></link>
+  <link name="b"><pose>0 0 -0.5 0 0 0.4</pose></link>
+  <joint name="hip" type="ball">
+    <parent>a</parent><child>b</child>
+    <sensor name="ft" type="force_torque">
+      <force_torque><frame>parent</frame><measure_direction>parent_to_child</measure_direction></force_torque>
+    </sensor>
+  </joint>
+</model>)");
+  CollectingSink sink;
+  const RobotModel model = LoadOrFail(path, sink);
+  EXPECT_EQ(model.CoordinateNames(), (std::vector<std::string>{"hip_x", "hip_y", "hip_z"}));
+  ASSERT_EQ(model.links.size(), 4u);
+  EXPECT_NE(FindDiagnostic(sink, Severity::kNote, "ball joint 'hip' is loaded as three revolute joints"), nullptr);
+  // b has no <inertial>: SDF's default 1 kg, named in a warning.
+  EXPECT_NEAR(model.TotalMass(), 2.0, kTol);
+  EXPECT_NE(FindDiagnostic(sink, Severity::kWarning, "without <inertial> get SDF's default of 1 kg with unit inertia: b"),
+            nullptr)
+      << AllDiagnostics(sink);
+  // The floating model's <pose> is not used: a note.
+  EXPECT_NE(FindDiagnostic(sink, Severity::kNote, "the pose is not used"), nullptr);
+  // <frame>parent</frame> on a moving joint: the parent's axes at q = 0 (b is yawed 0.4 from a),
+  // with a warning; parent_to_child: a warning that the logs must be negated.
+  const Sensor* ft = model.FindSensor("ft");
+  ASSERT_NE(ft, nullptr);
+  EXPECT_EQ(ft->link, model.FindLink("b"));
+  ExpectTransform(ft->X_LS, RigidTransform::FromRotation(Rz(-0.4)), kTol, "ft");
+  EXPECT_NE(FindDiagnostic(sink, Severity::kWarning, "in the parent link's axes"), nullptr);
+  EXPECT_NE(FindDiagnostic(sink, Severity::kWarning, "must be negated"), nullptr);
+  // The three revolutes turn b by Rx·Ry·Rz about the joint origin (b's origin).
+  KinematicsData data = MakeKinematicsData(model);
+  CalcForwardKinematics(model, RigidTransform{}, std::vector<double>{0.1, 0.2, 0.3}, data);
+  ExpectTransform(data.X_WL[model.FindLink("b")], {Rz(0.4) * Rx(0.1) * Ry(0.2) * Rz(0.3), Eigen::Vector3d(0, 0, -0.5)},
+                  kTol, "b");
+}
+
+TEST(SdfLoader, FixedJointToWorldAndStaticModelsWeldTheBase) {
+  const auto fixed = WriteSdf("fixed", R"(<model name="m">
+  <pose>1 0 0 0 0 1.0</pose>
+  <link name="a"><pose>0 0 0.5 0 0 0</pose><inertial><mass>1</mass></inertial></link>
+  <joint name="weld" type="fixed"><parent>world</parent><child>a</child></joint>
+</model>)");
+  CollectingSink sink;
+  const RobotModel welded = LoadOrFail(fixed, sink);
+  ASSERT_EQ(welded.links.size(), 1u);
+  EXPECT_EQ(welded.links[0].joint.type, JointType::kFixed);
+  EXPECT_EQ(welded.links[0].joint.name, "weld");
+  ExpectTransform(welded.links[0].joint.X_PJ, {Rz(1.0), Eigen::Vector3d(1, 0, 0.5)}, kTol, "weld");
+  const auto still = WriteSdf("static", R"(<model name="m">
+  <static>true</static>
+  <pose>0 2 0 0 0 0</pose>
+  <link name="a"><pose>0 0 0.5 0 0 0</pose><inertial><mass>1</mass></inertial></link>
+</model>)");
+  CollectingSink static_sink;
+  const RobotModel fixed_model = LoadOrFail(still, static_sink);
+  ASSERT_EQ(fixed_model.links.size(), 1u);
+  EXPECT_FALSE(fixed_model.floating_base());
+  ExpectTransform(fixed_model.links[0].joint.X_PJ, RigidTransform::FromTranslation(Eigen::Vector3d(0, 2, 0.5)), kTol,
+                  "static");
+  EXPECT_NE(FindDiagnostic(static_sink, Severity::kNote, "is <static>"), nullptr);
+}
+
+TEST(SdfLoader, JointsWithEqualLimitsAreFixedWhereTheLimitsHoldThem) {
+  const auto path = WriteSdf("locked", R"(<model name="m">
+  <link name="a"><inertial><mass>1</mass></inertial></link>
+  <link name="b"><pose>0 0 -1 0 0 0</pose><inertial><mass>1</mass></inertial></link>
+  <joint name="locked" type="revolute">
+    <pose>0 0 1 0 0 0</pose>
+    <parent>a</parent><child>b</child>
+    <axis><xyz>0 1 0</xyz><limit><lower>0.3</lower><upper>0.3</upper></limit></axis>
+  </joint>
+</model>)");
+  CollectingSink sink;
+  const RobotModel model = LoadOrFail(path, sink);
+  EXPECT_EQ(model.nq(), 0);
+  EXPECT_NE(FindDiagnostic(sink, Severity::kNote, "loaded as fixed at that position: locked (line 6)"), nullptr)
+      << AllDiagnostics(sink);
+  KinematicsData data = MakeKinematicsData(model);
+  CalcForwardKinematics(model, RigidTransform{}, std::vector<double>{}, data);
+  ExpectTransform(data.X_WL[1], {Ry(0.3), Ry(0.3) * Eigen::Vector3d(0, 0, -1)}, kTol, "b");
+}
+
 // ---- broken input ----------------------------------------------------------------------------
 
 struct BrokenCase {
@@ -339,6 +431,19 @@ TEST(SdfConsoleCapture, SplitsLibsdformatsMessages) {
 }
 
 // ---- the URDF loader against libsdformat's conversion ----------------------------------------
+
+// The sum of every <mass value="..."> in a URDF's text: an oracle of the total mass that
+// neither loader computes.
+double SumOfUrdfMasses(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  double sum = 0.0;
+  for (std::size_t at = text.find("<mass"); at != std::string::npos; at = text.find("<mass", at + 1)) {
+    const std::size_t value = text.find("value=", at);
+    sum += std::stod(text.substr(value + 7));
+  }
+  return sum;
+}
 
 // `sdf` is libsdformat's conversion of `urdf`, with fixed joints lumped: the links it kept must
 // sit where the URDF loader puts them, the axes agree, and the lumped masses add up, at q = 0 and
@@ -418,7 +523,7 @@ TEST(SdfLoader, Jvrc1ThroughLibsdformatMatchesTheUrdfLoader) {
   // JVRC-1's 14 massless fixed-joint frames and its fixed PELVIS_S are lumped.
   EXPECT_EQ(sdf.links.size(), 45u);
   ExpectSameKinematics(*urdf, sdf, [](const std::string& name) { return name; }, 44);
-  EXPECT_NEAR(sdf.TotalMass(), 62.4, 1e-9);
+  EXPECT_NEAR(sdf.TotalMass(), SumOfUrdfMasses(path), 1e-9);
 }
 
 TEST(SdfLoader, ICubThroughLibsdformatMatchesTheUrdfLoader) {
@@ -429,6 +534,18 @@ TEST(SdfLoader, ICubThroughLibsdformatMatchesTheUrdfLoader) {
   CollectingSink sink;
   const RobotModel sdf = LoadOrFail(path, sink);
   ExpectSameKinematics(*urdf, sdf, [](const std::string& name) { return name; }, 30);
+}
+
+TEST(SdfLoader, ICubLoadsThroughLibsdformatWithItsWholeMass) {
+  // Whatever the URDF loader makes of it, libsdformat accepts iCub's URDF, so this loader must.
+  ZMPKIT_SHARED_DATA_OR_SKIP(path, "icub-diligent/model.urdf");
+  CollectingSink sink;
+  const RobotModel sdf = LoadOrFail(path, sink);
+  EXPECT_NEAR(sdf.TotalMass(), SumOfUrdfMasses(path), 1e-9);
+  // The 32 revolute joints; the six F/T joints that <disableFixedJointLumping> keeps come out of
+  // libsdformat as revolute joints with limits 0 0, and are fixed again.
+  EXPECT_EQ(sdf.nq(), 32) << AllDiagnostics(sink);
+  EXPECT_NE(FindDiagnostic(sink, Severity::kNote, "6 joints whose lower and upper limits are equal"), nullptr);
 }
 
 // ---- the command line -----------------------------------------------------------------------
