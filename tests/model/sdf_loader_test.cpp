@@ -546,6 +546,14 @@ TEST(SdfLoader, ICubLoadsThroughLibsdformatWithItsWholeMass) {
   // libsdformat as revolute joints with limits 0 0, and are fixed again.
   EXPECT_EQ(sdf.nq(), 32) << AllDiagnostics(sink);
   EXPECT_NE(FindDiagnostic(sink, Severity::kNote, "6 joints whose lower and upper limits are equal"), nullptr);
+  // Its six <gazebo> force_torque sensors (frame child, child_to_parent) on the kept joints: each
+  // on the joint's child link, at the joint frame, which a URDF puts at the child link's origin.
+  ASSERT_EQ(sdf.sensors.size(), 6u);
+  const Sensor* foot = sdf.FindSensor("l_foot_ft_sensor");
+  ASSERT_NE(foot, nullptr);
+  EXPECT_EQ(foot->link, sdf.FindLink("l_foot"));
+  ExpectTransform(foot->X_LS, RigidTransform{}, 1e-12, "l_foot_ft_sensor");
+  EXPECT_EQ(FindDiagnostic(sink, Severity::kWarning, "must be negated"), nullptr);
 }
 
 // ---- the command line -----------------------------------------------------------------------
