@@ -135,6 +135,8 @@ class SdfReader {
   void IndexNames(const tinyxml2::XMLElement* element);
   int LineOfNamedThing(const std::string& message) const;
   void ReportLoadErrors(const sdf::Errors& errors);
+  void ReportConsole(const model_internal::SdfConsoleCapture& capture);
+  std::optional<RobotModel> Read(const sdf::Root& root);
   const sdf::Model* ChooseModel(const sdf::Root& root, RigidTransform& X_WM);
   void Collect(const sdf::Model& model, const std::string& scope, const RigidTransform& X_TM);
   bool LinkJoints();
@@ -161,6 +163,7 @@ class SdfReader {
   std::vector<std::string> skipped_shapes_;
   std::vector<std::string> default_inertials_;
   std::vector<std::string> locked_joints_;
+  std::size_t console_reported_{0};  // libsdformat console messages already reported
 };
 
 std::optional<RobotModel> SdfReader::Load() {
@@ -174,21 +177,29 @@ std::optional<RobotModel> SdfReader::Load() {
   }
   IndexNames(doc.RootElement());
 
+  // The capture spans every libsdformat call, not only Load: resolving poses may print too.
+  model_internal::SdfConsoleCapture capture;
   sdf::Root root;
-  sdf::Errors errors;
-  std::vector<model_internal::SdfConsoleCapture::Message> messages;
-  {
-    model_internal::SdfConsoleCapture capture;
-    errors = root.Load(path_.string());
-    messages = capture.messages();
-  }
-  for (const auto& message : messages) {
-    report_.Warning(LineOfNamedThing(message.text), "",
-                    fmt::format("libsdformat{}: {}", message.error ? " (error)" : "", message.text));
-  }
+  const sdf::Errors errors = root.Load(path_.string());
+  ReportConsole(capture);
   ReportLoadErrors(errors);
   if (report_.errors() > 0) return std::nullopt;
+  std::optional<RobotModel> model = Read(root);
+  ReportConsole(capture);
+  if (report_.errors() > 0) return std::nullopt;
+  return model;
+}
 
+void SdfReader::ReportConsole(const model_internal::SdfConsoleCapture& capture) {
+  const std::vector<model_internal::SdfConsoleCapture::Message> messages = capture.messages();
+  for (std::size_t i = console_reported_; i < messages.size(); ++i) {
+    report_.Warning(LineOfNamedThing(messages[i].text), "",
+                    fmt::format("libsdformat{}: {}", messages[i].error ? " (error)" : "", messages[i].text));
+  }
+  console_reported_ = messages.size();
+}
+
+std::optional<RobotModel> SdfReader::Read(const sdf::Root& root) {
   RigidTransform X_WM;
   const sdf::Model* top = ChooseModel(root, X_WM);
   if (top == nullptr) return std::nullopt;
