@@ -7,6 +7,8 @@ find_package(tinyxml2 CONFIG REQUIRED)
 # same files in a Lua state of their own for an independent reading.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(lua REQUIRED IMPORTED_TARGET GLOBAL lua5.4)
+# libsdformat 12 (libsdformat-dev) reads SDF models and resolves their poses.
+find_package(sdformat12 REQUIRED)
 
 add_library(zmpkit_core)
 add_library(zmpkit::core ALIAS zmpkit_core)
@@ -54,6 +56,9 @@ target_sources(zmpkit_core PRIVATE
   # model/: RBDL Lua models (Lua 5.4 in a sandbox)
   model/rbdl_lua_loader.cpp
   model/lua/sandbox.cpp
+  # model/: SDFormat (libsdformat)
+  model/sdf_loader.cpp
+  model/sdf/console_capture.cpp
 )
 
 target_include_directories(zmpkit_core PUBLIC
@@ -62,7 +67,7 @@ target_include_directories(zmpkit_core PUBLIC
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(zmpkit_core
   PUBLIC Eigen3::Eigen fmt::fmt zmpkit_build_flags
-  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 PkgConfig::lua)
+  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 PkgConfig::lua sdformat12::sdformat12)
 add_subdirectory(io)  # importers, manifests, export (lib/io/CMakeLists.txt)
 add_subdirectory(analysis)  # ZMPs, filters, contact, support polygons, metrics (lib/analysis/CMakeLists.txt)
 add_subdirectory(render)  # zmpkit::render: the figure set and the cairo renderer (lib/render/CMakeLists.txt)

@@ -18,6 +18,7 @@ build_packages=(
   liburdfdom-dev                                # URDF models
   libtinyxml2-dev                               # line numbers for URDF diagnostics
   liblua5.4-dev                                 # RBDL Lua models, run in a sandboxed Lua state
+  libsdformat-dev                               # SDF models (libsdformat 12: parsing, pose resolution)
   libyaml-cpp-dev                               # trial manifests
   libfast-float-dev                             # fast number parsing in the importers
   libcairo2-dev fonts-dejavu-core               # figures: 2-D vector graphics with real fonts (PNG, PDF, SVG)

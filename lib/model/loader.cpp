@@ -15,6 +15,7 @@ std::string_view ToString(ModelFormat format) {
     case ModelFormat::kMjcf: return "mjcf";
     case ModelFormat::kChoreonoidBody: return "choreonoid-body";
     case ModelFormat::kRbdlLua: return "rbdl-lua";
+    case ModelFormat::kSdf: return "sdf";
   }
   return "vrml";
 }
@@ -82,6 +83,7 @@ std::optional<ModelFormat> DetectModelFormat(const std::filesystem::path& path, 
   if (root == "robot") return ModelFormat::kUrdf;
   if (root == "mujoco") return ModelFormat::kMjcf;
   if (IsChoreonoidBodyHead(head)) return ModelFormat::kChoreonoidBody;
+  if (root == "sdf") return ModelFormat::kSdf;
 
   // Then by extension, so a file with a damaged head still reaches its loader, which says what
   // is wrong with it far better than "unknown format".
@@ -91,11 +93,12 @@ std::optional<ModelFormat> DetectModelFormat(const std::filesystem::path& path, 
   if (extension == ".xml" || extension == ".mjcf") return ModelFormat::kMjcf;
   if (extension == ".body") return ModelFormat::kChoreonoidBody;
   if (extension == ".lua") return ModelFormat::kRbdlLua;
+  if (extension == ".sdf" || extension == ".world") return ModelFormat::kSdf;
 
   sink.Error(path.string(), 1, 1,
              fmt::format("cannot tell the model format: expected a '#VRML V2.0' header, a <robot> "
-                         "(URDF) or <mujoco> (MJCF) root element, 'format: ChoreonoidBody', or a "
-                         ".wrl/.urdf/.xml/.body/.lua extension"));
+                         "(URDF), <mujoco> (MJCF) or <sdf> (SDFormat) root element, 'format: ChoreonoidBody', "
+                         "or a .wrl/.urdf/.xml/.sdf/.world/.body/.lua extension"));
   return std::nullopt;
 }
 
@@ -109,6 +112,7 @@ std::optional<RobotModel> LoadRobotModel(const std::filesystem::path& path, cons
     case ModelFormat::kMjcf: return LoadMjcfModel(path, options, sink);
     case ModelFormat::kChoreonoidBody: return LoadChoreonoidBodyModel(path, options, sink);
     case ModelFormat::kRbdlLua: return LoadRbdlLuaModel(path, options, sink);
+    case ModelFormat::kSdf: return LoadSdfModel(path, options, sink);
   }
   return std::nullopt;
 }
