@@ -7,7 +7,9 @@
 
 namespace zmpkit::cli {
 
-std::optional<ImportedTrial> ImportForCli(const std::string& path, const std::string& format, const std::string& model);
+std::optional<ImportedTrial> ImportForCli(const std::string& path, const std::string& format, const std::string& model,
+                                          const std::string& missing_joints = "error");  // info.cpp
+void AddMissingJointsOption(CLI::App* command, std::string& policy);  // info.cpp
 
 AnalysisOptions AnalysisCommandLine::Resolved() const {
   AnalysisOptions resolved = options;
@@ -26,6 +28,7 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisCommandLine& c) {
   cmd->add_option("TRIAL", c.path, "A trial: a folder with trial.yaml, a manifest, or a log file / base name")->required();
   cmd->add_option("--format", c.format, "Force an importer");
   cmd->add_option("--model", c.model, "A robot model, overriding the trial's");
+  AddMissingJointsOption(cmd, c.missing_joints);
   cmd->add_option("--lowpass-hz", o.derivatives.lowpass.cutoff_hz, "Motion smoothing: Butterworth cut-off [Hz]")
       ->capture_default_str();
   cmd->add_option("--lowpass-order", o.derivatives.lowpass.order, "Motion smoothing: Butterworth order (run twice)")
@@ -55,7 +58,7 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisCommandLine& c) {
 
 std::optional<AnalyzedTrial> ImportAndAnalyzeTrial(const AnalysisCommandLine& line, std::string_view verb,
                                                    int& exit_code) {
-  std::optional<ImportedTrial> imported = ImportForCli(line.path, line.format, line.model);
+  std::optional<ImportedTrial> imported = ImportForCli(line.path, line.format, line.model, line.missing_joints);
   if (!imported) {
     exit_code = kBadInput;
     return std::nullopt;

@@ -14,6 +14,7 @@ namespace zmpkit::cli {
 
 struct AnalysisCommandLine {
   std::string path, format, model;
+  std::string missing_joints{"error"};  ///< --missing-joints: error or zero
   bool no_savitzky_golay{false}, no_lowpass{false}, no_mass_compensation{false};
   double wrench_lowpass_hz{0.0};
   AnalysisOptions options;

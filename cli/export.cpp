@@ -13,7 +13,8 @@
 
 namespace zmpkit::cli {
 
-std::optional<ImportedTrial> ImportForCli(const std::string& path, const std::string& format, const std::string& model);
+std::optional<ImportedTrial> ImportForCli(const std::string& path, const std::string& format, const std::string& model,
+                                          const std::string& missing_joints = "error");  // info.cpp
 
 namespace {
 struct ExportOptions {

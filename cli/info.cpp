@@ -1,6 +1,7 @@
 // `zmpkit info TRIAL [--json]`: what an import read, file by file (rows read and dropped and why,
 // values masked, time span, rate, gaps, channels), the resamplings onto the time base, and the
-// inputs it could not map. Also registers `zmpkit export` (export.cpp).
+// inputs it could not map; the model joints the log lacks and the logged joints no model joint
+// has; what the trial resolved (info_resolved.h). Also registers `zmpkit export` (export.cpp).
 
 #include <string>
 
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exit_codes.h"
+#include "info_resolved.h"
 #include "verbs.h"
 #include "zmpkit/io/importer.h"
 #include "zmpkit/model/robot_model.h"
@@ -22,6 +24,7 @@ struct InfoOptions {
   std::string path;
   std::string format;
   std::string model;
+  std::string missing_joints{"error"};
   bool json{false};
 };
 
@@ -69,7 +72,11 @@ nlohmann::json ReportJson(const ImportReport& report, const Trial& trial) {
           {"resamplings", resamplings},
           {"channels", channels},
           {"unknown", report.unknown},
-          {"notes", report.notes}};
+          {"notes", report.notes},
+          {"missing_joints", report.missing_joints},
+          {"held_joints", report.held_joints},
+          {"unmatched_joints", report.unmatched_joints},
+          {"resolved", ResolvedJson(trial)}};
 }
 
 // The trial's channels as imported (after resampling onto the time base), each with its masked
@@ -88,12 +95,21 @@ std::string DescribeChannels(const Trial& trial) {
 
 }  // namespace
 
+void AddMissingJointsOption(CLI::App* command, std::string& policy) {
+  command->add_option("--missing-joints", policy,
+                      "Model joints the log lacks: error (the analysis refuses) or zero (held at 0, with a warning)")
+      ->check(CLI::IsMember({"error", "zero"}))
+      ->capture_default_str();
+}
+
 /// Imports a trial for a verb; prints diagnostics; nullopt means "exit with kBadInput".
-std::optional<ImportedTrial> ImportForCli(const std::string& path, const std::string& format, const std::string& model) {
+std::optional<ImportedTrial> ImportForCli(const std::string& path, const std::string& format, const std::string& model,
+                                          const std::string& missing_joints) {
   CollectingSink sink;
   ImportOptions options;
   options.format = format;
   options.model = model;
+  options.missing_joints = missing_joints == "zero" ? ImportOptions::MissingJoints::kZero : ImportOptions::MissingJoints::kError;
   std::optional<ImportedTrial> imported = ImportTrial(path, options, sink);
   PrintDiagnostics(sink);
   return imported;
@@ -106,15 +122,17 @@ void RegisterIoVerbs(CLI::App& app, VerbRunner& runner) {
   info->add_flag("--json", options->json, "Print the summary as JSON on stdout");
   info->add_option("--format", options->format, "Force an importer (zmpkit_csv, delimited, hrpsys_seqplay, hrpsys_datalogger, openhrp_log, grxui_csv)");
   info->add_option("--model", options->model, "A robot model for joint and sensor names");
+  AddMissingJointsOption(info, options->missing_joints);
   info->callback([options, &runner] {
     runner = [options] {
-      std::optional<ImportedTrial> imported = ImportForCli(options->path, options->format, options->model);
+      std::optional<ImportedTrial> imported = ImportForCli(options->path, options->format, options->model, options->missing_joints);
       if (!imported) return static_cast<int>(kBadInput);
       if (options->json) {
         fmt::print("{}\n", ReportJson(imported->report, imported->trial).dump(2));
       } else {
         fmt::print("{}", DescribeReport(imported->report));
         fmt::print("{}", DescribeChannels(imported->trial));
+        fmt::print("{}", DescribeResolved(imported->trial));
       }
       return static_cast<int>(kSuccess);
     };

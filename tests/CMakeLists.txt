@@ -43,7 +43,7 @@ zmpkit_add_test(sample_robot_twins_test SOURCES model/sample_robot_twins_test.cp
 
 # io: importers
 zmpkit_add_test(io_test SOURCES io/text_table_test.cpp io/hrpsys_test.cpp io/csv_manifest_test.cpp
-  io/openhrp_log_test.cpp io/broken_corpus_test.cpp)
+  io/openhrp_log_test.cpp io/broken_corpus_test.cpp io/manifest_strict_test.cpp)
 target_include_directories(io_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/io's private headers
 zmpkit_add_test(io_cli_test SOURCES cli/io_cli_test.cpp)
 add_dependencies(io_cli_test zmpkit_cli)
@@ -61,7 +61,7 @@ zmpkit_add_test(analysis_blocks_test SOURCES analysis/filters_test.cpp analysis/
 target_include_directories(analysis_blocks_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/analysis' private headers
 zmpkit_add_test(analysis_test SOURCES analysis/reference_zmp_test.cpp analysis/actual_zmp_test.cpp
   analysis/actual_zmp_lanes_test.cpp analysis/analysis_test.cpp analysis/ground_truth_test.cpp
-  analysis/logged_links_test.cpp)
+  analysis/logged_links_test.cpp analysis/foot_frames_test.cpp)
 zmpkit_add_test(analyze_cli_test SOURCES cli/analyze_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(analyze_cli_test zmpkit_cli)
 

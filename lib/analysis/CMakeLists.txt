@@ -18,6 +18,7 @@ target_sources(zmpkit_core PRIVATE
   reference_zmp.cpp
   logged_links.cpp
   actual_zmp.cpp
+  wrench_frame.cpp
   # flags, support, comparisons: the steps of Analyze
   spikes.cpp
   support.cpp

@@ -1,11 +1,13 @@
 #include "zmpkit/analysis/analysis.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "analysis/comparisons.h"
 #include "analysis/support.h"
+#include "zmpkit/analysis/wrench_frame.h"
 
 namespace zmpkit {
 namespace {
@@ -45,6 +47,40 @@ const Channel& WrenchChannel(const Channel& logged, const std::vector<SecondOrde
   smoothed = Channel{logged.key, logged.frame, logged.source,
                      Series::FromValues(logged.series.component_names(), std::move(values))};
   return smoothed;
+}
+
+// Warns of the feet whose side is a guess, and of two feet on one side (FindFeet decides them).
+void ReportFootSides(const Trial& trial, const std::vector<FootGeometry>& feet, DiagnosticSink& sink, const std::string& path) {
+  // A wrench channel that makes no foot is said so, not dropped without a word.
+  for (const Channel& channel : trial.channels()) {
+    if (channel.key.role != Role::kFootForce && channel.key.role != Role::kFootMoment) continue;
+    const bool used = std::any_of(feet.begin(), feet.end(), [&](const FootGeometry& f) { return f.sensor == channel.key.qualifier; });
+    if (used) continue;
+    const bool has_sensor = std::any_of(trial.model()->sensors.begin(), trial.model()->sensors.end(), [&](const Sensor& s) {
+      return s.name == channel.key.qualifier && s.type == Sensor::Type::kForceTorque;
+    });
+    sink.Warning(path, 0, 0, fmt::format("{}:{} is not used: {}", ToString(channel.key.role), channel.key.qualifier,
+                                         has_sensor ? "its force or moment is missing"
+                                                    : "the model has no force/torque sensor of that name"));
+  }
+  for (const FootGeometry& foot : feet) {
+    if (foot.side_guessed) {
+      sink.Warning(path, 0, 0, fmt::format("the side of foot {} is a guess, {} from the {}: no manifest 'side:' and no "
+                                           "left/right in its sensor's, sole's or link's name (a base frame with x "
+                                           "backward swaps the feet); give 'side: left|right' on the sensor in the "
+                                           "manifest",
+                                           foot.sensor, foot.side, foot.side_source));
+    }
+  }
+  for (std::size_t i = 0; i < feet.size(); ++i) {
+    for (std::size_t j = i + 1; j < feet.size(); ++j) {
+      if (feet[i].side == feet[j].side) {
+        sink.Warning(path, 0, 0, fmt::format("feet {} ({}) and {} ({}) are both {}: the phases take the first",
+                                             feet[i].sensor, feet[i].side_source, feet[j].sensor, feet[j].side_source,
+                                             feet[i].side));
+      }
+    }
+  }
 }
 
 // A sanity check per logged link origin, after the sensors' (which keep their places: the force
@@ -186,14 +222,42 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
   }
   ActualZmpOptions actual_options{a.gravity, a.plane_z, options.compensate_mass_below_sensor};
   std::vector<ContactEvent> all_events;
+  ReportFootSides(trial, a.motion.feet, sink, path);
   for (std::size_t f = 0; f < a.motion.feet.size(); ++f) {
     FootAnalysis foot;
     foot.geometry = a.motion.feet[f];
+    // The wrench in the sensor frame, whatever frame it was logged in (wrench_frame.h).
+    const Channel* logged_force = trial.Find(Role::kFootForce, foot.geometry.sensor);
+    const Channel* logged_moment = trial.Find(Role::kFootMoment, foot.geometry.sensor);
+    std::string problem;
+    const std::optional<WrenchFrame> force_frame = ParseWrenchFrame(logged_force->frame, foot.geometry.sensor, problem);
+    const std::optional<WrenchFrame> moment_frame = ParseWrenchFrame(logged_moment->frame, foot.geometry.sensor, problem);
+    const Sensor& sensor = model.sensors[static_cast<std::size_t>(foot.geometry.sensor_index)];
+    if (force_frame && moment_frame && *force_frame != *moment_frame) {
+      problem = fmt::format("the force of {} is in the {} but its moment in the {}: give both in one frame",
+                            foot.geometry.sensor, Describe(*force_frame), Describe(*moment_frame));
+    } else if (force_frame && force_frame->kind == WrenchFrame::Kind::kLink &&
+               force_frame->link != model.links[static_cast<std::size_t>(sensor.link)].name) {
+      problem = fmt::format("the wrench of {} is in the frame of link {}, but the sensor is on {}: zmpkit takes "
+                            "link:<the sensor's own link> only",
+                            foot.geometry.sensor, force_frame->link, model.links[static_cast<std::size_t>(sensor.link)].name);
+    }
+    if (!problem.empty()) {
+      sink.Error(path, 0, 0, problem);
+      return std::nullopt;
+    }
+    Channel sensor_force, sensor_moment;
+    if (force_frame->kind != WrenchFrame::Kind::kSensor) {
+      ExpressWrenchInSensorFrame(*logged_force, *logged_moment, *force_frame, sensor.X_LS, a.motion.foot_motion[f],
+                                 sensor_force, sensor_moment);
+      sink.Note(path, 0, 0, fmt::format("the wrench of {} was logged in the {}: put into the sensor frame",
+                                        foot.geometry.sensor, Describe(*force_frame)));
+      logged_force = &sensor_force;
+      logged_moment = &sensor_moment;
+    }
     Channel smoothed_force, smoothed_moment;
-    const Channel& force =
-        WrenchChannel(*trial.Find(Role::kFootForce, foot.geometry.sensor), wrench_lowpass, smoothed_force);
-    const Channel& moment =
-        WrenchChannel(*trial.Find(Role::kFootMoment, foot.geometry.sensor), wrench_lowpass, smoothed_moment);
+    const Channel& force = WrenchChannel(*logged_force, wrench_lowpass, smoothed_force);
+    const Channel& moment = WrenchChannel(*logged_moment, wrench_lowpass, smoothed_moment);
     foot.cop = ComputeFootCop(force, moment, foot.geometry, a.motion.foot_motion[f], actual_options);
     foot.fz.resize(n);
     for (std::size_t k = 0; k < n; ++k) foot.fz[k] = foot.cop.F_W(2, static_cast<Eigen::Index>(k));
@@ -228,10 +292,15 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
 
   // Phases and steps.
   const std::vector<std::uint8_t> none(n, 0);
-  const std::vector<std::uint8_t>& left = !a.feet.empty() && a.feet[0].geometry.left ? a.feet[0].contact.in_contact : none;
-  const std::vector<std::uint8_t>& right =
-      a.feet.size() >= 2 ? a.feet[1].contact.in_contact
-                         : (a.feet.size() == 1 && !a.feet[0].geometry.left ? a.feet[0].contact.in_contact : none);
+  // The first foot of each side (FindFeet puts the left ones first).
+  const auto side_contact = [&](bool left_side) -> const std::vector<std::uint8_t>& {
+    for (const FootAnalysis& foot : a.feet) {
+      if (foot.geometry.left == left_side) return foot.contact.in_contact;
+    }
+    return none;
+  };
+  const std::vector<std::uint8_t>& left = side_contact(true);
+  const std::vector<std::uint8_t>& right = side_contact(false);
   a.phase = ClassifyPhases(left, right);
   a.phases = PhaseIntervals(a.phase);
   a.steps = FindSteps(all_events);

@@ -36,6 +36,7 @@ json SettingsJson(const ZmpAnalysis& a) {
   json feet = json::array();
   for (const FootAnalysis& foot : a.feet) {
     feet.push_back({{"sensor", foot.geometry.sensor}, {"sole", foot.geometry.sole}, {"left", foot.geometry.left},
+                    {"side", foot.geometry.side}, {"side_source", foot.geometry.side_source},
                     {"mass_below_sensor_kg", foot.geometry.mass_below_sensor_kg}});
   }
   return {

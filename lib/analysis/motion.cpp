@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <cstring>
+#include <string_view>
 #include <limits>
 #include <numbers>
 
@@ -209,7 +211,7 @@ std::optional<std::vector<int>> MapJointComponents(const RobotModel& model, cons
   }
   if (!missing.empty()) {
     sink.Error(path, 0, 0, fmt::format("{} of the model's {} joints are not in the joint positions: {}; "
-                                       "expected every joint by name",
+                                       "expected every joint by name (or hold them: --missing-joints zero, or a manifest's fixed_joints:)",
                                        missing.size(), names.size(), fmt::join(missing, ", ")));
     return std::nullopt;
   }
@@ -265,16 +267,77 @@ std::vector<FootGeometry> FindFeet(const Trial& trial, const RobotModel& model) 
     y_in_base.push_back((X_WB.inverse() * X_WS.p).y());
     feet.push_back(foot);
   }
-  // Left is the foot furthest to +y in the base frame, at the model's default pose.
-  std::vector<std::size_t> order(feet.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return y_in_base[a] > y_in_base[b]; });
-  std::vector<FootGeometry> sorted;
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    sorted.push_back(feet[order[i]]);
-    sorted.back().left = (i == 0 && order.size() >= 2) || (order.size() == 1 && y_in_base[order[i]] > 0.0);
+  // The side of each foot: what the manifest said, else what a name says.
+  for (FootGeometry& foot : feet) {
+    const Sensor& sensor = model.sensors[static_cast<std::size_t>(foot.sensor_index)];
+    const Sole* sole = foot.sole_index >= 0 ? &model.soles[static_cast<std::size_t>(foot.sole_index)] : nullptr;
+    const std::string& link = model.links[static_cast<std::size_t>(sensor.link)].name;
+    if (!sensor.side.empty()) {
+      foot.side = sensor.side, foot.side_source = sensor.side_origin;
+    } else if (sole && !sole->side.empty()) {
+      foot.side = sole->side, foot.side_source = sole->side_origin;
+    } else if (const std::string side = SideFromName(sensor.name); !side.empty()) {
+      foot.side = side, foot.side_source = fmt::format("sensor name '{}'", sensor.name);
+    } else if (const std::string sole_side = sole ? SideFromName(sole->name) : std::string(); !sole_side.empty()) {
+      foot.side = sole_side, foot.side_source = fmt::format("sole name '{}'", sole->name);
+    } else if (const std::string link_side = SideFromName(link); !link_side.empty()) {
+      foot.side = link_side, foot.side_source = fmt::format("link name '{}'", link);
+    }
   }
-  return sorted;
+  std::vector<std::size_t> undecided;
+  for (std::size_t i = 0; i < feet.size(); ++i) {
+    if (feet[i].side.empty()) undecided.push_back(i);
+  }
+  if (undecided.size() == 1 && feet.size() == 2) {
+    FootGeometry& foot = feet[undecided[0]];
+    const FootGeometry& other = feet[1 - undecided[0]];
+    foot.side = other.side == "left" ? "right" : "left";
+    foot.side_source = fmt::format("the other foot ({}) is {}", other.sensor, other.side);
+  } else if (!undecided.empty()) {
+    // The last resort: left is the foot furthest to +y in the base frame, at the model's default
+    // pose. A robot whose base frame has x backward gets its feet swapped: the analysis warns.
+    std::sort(undecided.begin(), undecided.end(), [&](std::size_t a, std::size_t b) { return y_in_base[a] > y_in_base[b]; });
+    for (std::size_t i = 0; i < undecided.size(); ++i) {
+      FootGeometry& foot = feet[undecided[i]];
+      const bool left = undecided.size() == 1 ? y_in_base[undecided[i]] > 0.0 : i == 0;
+      foot.side = left ? "left" : "right";
+      foot.side_guessed = true;
+      foot.side_source = fmt::format("+y heuristic (y = {:.3f} m in the base frame at q = 0)", y_in_base[undecided[i]]);
+    }
+  }
+  for (FootGeometry& foot : feet) foot.left = foot.side == "left";
+  std::stable_sort(feet.begin(), feet.end(), [](const FootGeometry& a, const FootGeometry& b) { return a.left && !b.left; });
+  return feet;
+}
+
+std::string SideFromName(std::string_view name) {
+  // Tokens: split at anything not a letter or digit, and at a lower-to-upper case change (LeftFoot).
+  std::vector<std::string> tokens(1);
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(name[i]);
+    if (!std::isalnum(c)) {
+      if (!tokens.back().empty()) tokens.emplace_back();
+      continue;
+    }
+    if (std::isupper(c) && i > 0 && std::islower(static_cast<unsigned char>(name[i - 1])) && !tokens.back().empty()) {
+      tokens.emplace_back();
+    }
+    tokens.back() += static_cast<char>(std::tolower(c));
+  }
+  if (tokens.back().empty()) tokens.pop_back();
+  if (tokens.empty()) return {};
+  static constexpr std::string_view kParts[] = {"leg", "foot", "f", "fs", "fsensor", "ft", "fsr", "sole", "ankle"};
+  const auto side_of_first = [&](char letter) {
+    const std::string& first = tokens.front();
+    if (first.size() == 1) return first[0] == letter;
+    if (first[0] != letter) return false;
+    if (first.starts_with(letter == 'l' ? "left" : "right")) return true;
+    return std::find(std::begin(kParts), std::end(kParts), std::string_view(first).substr(1)) != std::end(kParts);
+  };
+  const bool left = side_of_first('l') || std::find(tokens.begin(), tokens.end(), "left") != tokens.end();
+  const bool right = side_of_first('r') || std::find(tokens.begin(), tokens.end(), "right") != tokens.end();
+  if (left == right) return {};
+  return left ? "left" : "right";
 }
 
 std::optional<double> UniformStep(const TimeBase& time, DiagnosticSink& sink, const std::string& path) {

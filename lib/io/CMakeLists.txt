@@ -14,6 +14,9 @@ target_sources(zmpkit_core PRIVATE
   line_reader.cpp
   manifest.cpp
   manifest_importer.cpp
+  manifest_keys.cpp
+  missing_joints.cpp
+  vector_components.cpp
   openhrp_log_importer.cpp
   registry.cpp
   table_stream.cpp

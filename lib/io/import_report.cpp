@@ -1,6 +1,7 @@
 #include "zmpkit/io/import_report.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace zmpkit {
 
@@ -28,6 +29,14 @@ std::string DescribeReport(const ImportReport& report) {
   }
   for (const std::string& unknown : report.unknown) out += fmt::format("not mapped: {}\n", unknown);
   for (const std::string& note : report.notes) out += fmt::format("note: {}\n", note);
+  if (!report.missing_joints.empty()) {
+    out += fmt::format("model joints not in the log ({}): {}\n", report.missing_joints.size(), fmt::join(report.missing_joints, ", "));
+  }
+  if (!report.held_joints.empty()) out += fmt::format("held (not logged): {}\n", fmt::join(report.held_joints, ", "));
+  if (!report.unmatched_joints.empty()) {
+    out += fmt::format("logged joints the model does not have ({}): {}\n", report.unmatched_joints.size(),
+                       fmt::join(report.unmatched_joints, ", "));
+  }
   return out;
 }
 

@@ -1,12 +1,17 @@
 #include "io/manifest.h"
 
+#include <algorithm>
 #include <charconv>
+#include <span>
 #include <cmath>
 
 #include <fast_float/fast_float.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
+#include "io/manifest_keys.h"
+#include "zmpkit/analysis/wrench_frame.h"
 #include "zmpkit/core/units.h"
 
 namespace zmpkit::io {
@@ -18,6 +23,31 @@ constexpr Role kRoles[] = {Role::kJointPositions, Role::kJointVelocities, Role::
                            Role::kLinkPosition,   Role::kComPosition,     Role::kPlannedZmp,   Role::kPlannedCom,
                            Role::kPlannedContact, Role::kTrueCop,         Role::kTrueCom,      Role::kOther};
 
+// What a channel's `frame` may be for its role; empty when allowed. Nothing is accepted and then
+// ignored: world-valued roles are in world only, joint values and flags have no frame, wrenches
+// take the frames of wrench_frame.h; `other` channels are kept as they are and may say anything.
+std::string CheckChannelFrame(Role role, const std::string& qualifier, const std::string& frame) {
+  switch (role) {
+    case Role::kOther: return {};
+    case Role::kFootForce:
+    case Role::kFootMoment: {
+      std::string problem;
+      ParseWrenchFrame(frame, qualifier, problem);
+      return problem;
+    }
+    case Role::kJointPositions:
+    case Role::kJointVelocities:
+    case Role::kJointTorques:
+    case Role::kPlannedContact:
+      return fmt::format("{} take no 'frame' (frame \"{}\" would be ignored)", ToString(role), frame);
+    default:
+      if (frame == "W" || frame == "world") return {};
+      return fmt::format("frame \"{}\" for {}: zmpkit reads it in world only (frame: W); convert it before import, or "
+                         "log it as role other",
+                         frame, ToString(role));
+  }
+}
+
 // Reads one manifest node by node; every error names the manifest line and column of the node.
 class Reader {
  public:
@@ -28,6 +58,19 @@ class Reader {
     const YAML::Mark mark = node.Mark();
     sink_.Error(path_, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0, std::move(message));
     ok_ = false;
+  }
+  // Every key of a map must be one of `valid`: an unknown key is an error at its line, naming the
+  // nearest valid one (a typo such as "rpy_units" must not pass as if it were absent).
+  void Keys(const YAML::Node& node, std::span<const std::string_view> valid, std::string_view where) {
+    if (!node.IsMap()) return;
+    for (const auto& entry : node) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
+      if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
+      const std::string nearest = NearestKey(key, valid);
+      Error(entry.first, fmt::format("unknown key \"{}\" in {}{}; expected one of {}", key, where,
+                                     nearest.empty() ? std::string() : fmt::format(" (did you mean \"{}\"?)", nearest),
+                                     fmt::join(valid, ", ")));
+    }
   }
   static int Line(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
 
@@ -93,7 +136,12 @@ class Reader {
       for (int i = 0; i < 9; ++i) X.R(i / 3, i % 3) = r[static_cast<std::size_t>(i)];
     } else if (node["rpy"]) {
       std::vector<double> rpy = Numbers(node["rpy"], "rpy", 3);
-      const double to_si = node["rpy_unit"] && String(node["rpy_unit"], "rpy_unit") == "deg" ? kPi / 180 : 1.0;
+      double to_si = 1.0;
+      if (node["rpy_unit"]) {
+        const std::string unit = String(node["rpy_unit"], "rpy_unit");
+        if (unit == "deg") to_si = kPi / 180;
+        else if (unit != "rad") Error(node["rpy_unit"], fmt::format("rpy_unit \"{}\", expected rad or deg", unit));
+      }
       X.R = RpyToRotation(rpy[0] * to_si, rpy[1] * to_si, rpy[2] * to_si);
     }
     return X;
@@ -106,6 +154,7 @@ class Reader {
       Error(node, "a channel must be a map with 'role' and 'columns'");
       return channel;
     }
+    Keys(node, kChannelKeys, "a channel");
     if (!node["role"]) {
       Error(node, "channel without 'role'");
     } else {
@@ -117,7 +166,12 @@ class Reader {
       }
     }
     if (node["qualifier"]) channel.qualifier = String(node["qualifier"], "qualifier");
-    if (node["frame"]) channel.frame = String(node["frame"], "frame");
+    if (node["frame"]) {
+      channel.frame = String(node["frame"], "frame");
+      channel.frame_line = Line(node["frame"]);
+      const std::string problem = CheckChannelFrame(channel.role, channel.qualifier, channel.frame);
+      if (!problem.empty()) Error(node["frame"], problem);
+    }
     if (node["source"]) channel.source = String(node["source"], "source");
     if (node["unit"]) {
       channel.unit = String(node["unit"], "unit");
@@ -130,20 +184,71 @@ class Reader {
       else Error(node["interpolation"], fmt::format("interpolation \"{}\", expected linear or hold", how));
     }
     const YAML::Node columns = node["columns"];
-    if (!columns || !columns.IsSequence() || columns.size() == 0) {
-      Error(node, "channel without a list of 'columns'");
+    if (columns && (columns.IsMap() || columns.IsScalar())) {
+      channel.selection = Selection(columns);
+    } else if (!columns || !columns.IsSequence() || columns.size() == 0) {
+      Error(node, "channel without 'columns': a list, a selection {match: \"glob\"} or {regex: \"...\"}, or a range \"8-109\"");
     } else {
       for (const YAML::Node& column : columns) channel.columns.push_back(Column(column));
     }
     if (node["components"]) {
       const YAML::Node components = node["components"];
-      if (!components.IsSequence() || components.size() != channel.columns.size()) {
+      if (channel.selection) {
+        Error(components, "'components' cannot go with a column selection: the selected columns' header names are the components");
+      } else if (!components.IsSequence() || components.size() != channel.columns.size()) {
         Error(components, fmt::format("'components' must name each of the {} columns", channel.columns.size()));
       } else {
         for (const YAML::Node& c : components) channel.components.push_back(String(c, "components"));
       }
     }
     return channel;
+  }
+
+  // `columns: {match: "leg_*"}`, `{regex: "..."}`, `{range: 8-109}` or `columns: 8-109`.
+  ColumnSelection Selection(const YAML::Node& node) {
+    ColumnSelection selection;
+    selection.line = Line(node);
+    selection.column = node.Mark().column + 1;
+    YAML::Node range = node;
+    if (node.IsMap()) {
+      Keys(node, kColumnSelectionKeys, "a column selection");
+      if (node.size() != 1) {
+        Error(node, "a column selection is one of {match: \"glob\"}, {regex: \"...\"} or {range: first-last}");
+        return selection;
+      }
+      if (node["match"]) {
+        selection.kind = ColumnSelection::Kind::kGlob;
+        selection.pattern = String(node["match"], "match");
+        return selection;
+      }
+      if (node["regex"]) {
+        selection.kind = ColumnSelection::Kind::kRegex;
+        selection.pattern = String(node["regex"], "regex");
+        return selection;
+      }
+      if (!node["range"]) return selection;  // the key error is reported
+      range = node["range"];
+    }
+    selection.kind = ColumnSelection::Kind::kRange;
+    const std::string text = String(range, "columns");
+    const std::size_t dash = text.find('-');
+    const auto parse = [&](std::string_view part, std::size_t& value) {
+      const auto result = std::from_chars(part.data(), part.data() + part.size(), value);
+      return result.ec == std::errc() && result.ptr == part.data() + part.size();
+    };
+    if (dash == std::string::npos || !parse(std::string_view(text).substr(0, dash), selection.first) ||
+        !parse(std::string_view(text).substr(dash + 1), selection.last) || selection.first == 0 ||
+        selection.last < selection.first) {
+      Error(range, fmt::format("column range \"{}\", expected first-last (1-based, inclusive, first ≤ last), e.g. 8-109", text));
+    }
+    return selection;
+  }
+
+  // "left", "right"; anything else is an error.
+  std::string Side(const YAML::Node& node) {
+    const std::string side = String(node, "side");
+    if (side != "left" && side != "right") Error(node, fmt::format("side \"{}\", expected left or right", side));
+    return side;
   }
 
   ManifestFile File(const YAML::Node& node, const std::filesystem::path& folder) {
@@ -153,6 +258,7 @@ class Reader {
       Error(node, "a file entry needs 'path'");
       return file;
     }
+    Keys(node, kFileKeys, "a file entry");
     file.path = folder / String(node["path"], "path");
     if (node["delimiter"]) file.delimiter = String(node["delimiter"], "delimiter");
     if (file.delimiter != "auto" && file.delimiter != "whitespace" && file.delimiter != "\\t" && file.delimiter.size() != 1) {
@@ -164,6 +270,7 @@ class Reader {
     if (node["master"]) file.master = Bool(node["master"], "master");
     if (const YAML::Node time = node["time"]) {
       if (time.IsMap()) {
+        Keys(time, kTimeKeys, "'time'");
         if (time["column"]) file.time = Column(time["column"]);
         if (time["unit"]) file.time_unit = String(time["unit"], "unit");
       } else {
@@ -174,6 +281,7 @@ class Reader {
         Error(time, fmt::format("time unit \"{}\", expected s, ms, us or ns", file.time_unit));
       }
     }
+    if (const YAML::Node stamps = node["stamp_ns"]; stamps && stamps.IsMap()) Keys(stamps, kStampKeys, "'stamp_ns'");
     if (const YAML::Node stamps = node["stamp_ns"]) file.stamp_ns = Column(stamps.IsMap() ? stamps["column"] : stamps);
     if (const YAML::Node channels = node["channels"]) {
       if (!channels.IsSequence()) Error(channels, "'channels' must be a list");
@@ -221,16 +329,19 @@ std::optional<Manifest> ReadManifest(const std::filesystem::path& path, Diagnost
   }
   const std::filesystem::path folder = path.parent_path();
   try {
+    reader.Keys(root, kRootKeys, "the manifest");
     if (reader.Number(root["zmpkit_trial"], "zmpkit_trial") != 1) reader.Error(root["zmpkit_trial"], "manifest version, expected 1");
     manifest.name = root["name"] ? reader.String(root["name"], "name") : path.parent_path().filename().string();
     if (root["format"]) manifest.format = reader.String(root["format"], "format");
     if (root["path"]) manifest.input = folder / reader.String(root["path"], "path");
     if (root["robot"]) {
       const YAML::Node robot = root["robot"];
+      reader.Keys(robot, kRobotKeys, "'robot'");
       const YAML::Node model = robot.IsMap() ? robot["model"] : robot;
       if (model) manifest.robot = folder / reader.String(model, "robot");
     }
     if (const YAML::Node s = root["settings"]) {
+      reader.Keys(s, kSettingsKeys, "'settings'");
       if (s["gravity"]) manifest.settings.gravity = reader.Number(s["gravity"], "gravity");
       if (s["zmp_plane_height"]) manifest.settings.zmp_plane_height = reader.Number(s["zmp_plane_height"], "zmp_plane_height");
       if (s["fixed_base"]) manifest.settings.fixed_base = reader.Bool(s["fixed_base"], "fixed_base");
@@ -249,7 +360,11 @@ std::optional<Manifest> ReadManifest(const std::filesystem::path& path, Diagnost
           reader.Error(node, fmt::format("each of '{}' needs 'name' and 'link'", group));
           continue;
         }
+        const bool sensors = std::string_view(group) == "sensors";
+        reader.Keys(node, sensors ? std::span<const std::string_view>(kSensorKeys) : std::span<const std::string_view>(kSoleKeys),
+                    sensors ? "a sensor" : "a sole");
         pose.name = reader.String(node["name"], "name");
+        if (node["side"]) pose.side = reader.Side(node["side"]);
         pose.link = reader.String(node["link"], "link");
         pose.X_LS = reader.Pose(node);
         if (const YAML::Node polygon = node["polygon"]) {
@@ -259,6 +374,16 @@ std::optional<Manifest> ReadManifest(const std::filesystem::path& path, Diagnost
           }
         }
         (std::string_view(group) == "sensors" ? manifest.sensors : manifest.soles).push_back(std::move(pose));
+      }
+    }
+    if (const YAML::Node fixed = root["fixed_joints"]) {
+      manifest.fixed_joints_line = Reader::Line(fixed);
+      if (!fixed.IsMap()) {
+        reader.Error(fixed, "'fixed_joints' must be a map of joint names to values [rad or m], e.g. {HEAD_P: 0}");
+      } else {
+        for (const auto& entry : fixed) {
+          manifest.fixed_joints.emplace_back(entry.first.Scalar(), reader.Number(entry.second, "fixed_joints"));
+        }
       }
     }
     if (const YAML::Node files = root["files"]) {
@@ -296,6 +421,10 @@ bool ApplyModelOverrides(const Manifest& manifest, RobotModel& model, Diagnostic
     }
     target->link = link;
     target->X_LS = pose.X_LS;
+    if (!pose.side.empty()) {
+      target->side = pose.side;
+      target->side_origin = fmt::format("manifest {}:{}", manifest.path.filename().string(), pose.line);
+    }
   }
   for (const ManifestPose& pose : manifest.soles) {
     const int link = model.FindLink(pose.link);
@@ -316,6 +445,10 @@ bool ApplyModelOverrides(const Manifest& manifest, RobotModel& model, Diagnostic
     target->link = link;
     target->X_LF = pose.X_LS;
     if (!pose.polygon.empty()) target->polygon_F = pose.polygon;
+    if (!pose.side.empty()) {
+      target->side = pose.side;
+      target->side_origin = fmt::format("manifest {}:{}", manifest.path.filename().string(), pose.line);
+    }
     target->origin = fmt::format("manifest {}:{}", manifest.path.filename().string(), pose.line);
   }
   return ok;

@@ -26,6 +26,18 @@ struct ColumnRef {
   int line{0};
 };
 
+/// Many columns at once (`columns: {match: "leg_*"}`, `{regex: ...}`, `"8-109"`): expanded against
+/// the file's header, in file order, each column's header naming its component.
+struct ColumnSelection {
+  enum class Kind { kGlob, kRegex, kRange };
+  Kind kind{Kind::kGlob};
+  std::string pattern;       ///< glob or regex
+  std::size_t first{0};      ///< range, 1-based inclusive
+  std::size_t last{0};
+  int line{0};
+  int column{0};
+};
+
 struct ManifestChannel {
   Role role{Role::kOther};
   std::string qualifier;
@@ -34,8 +46,10 @@ struct ManifestChannel {
   std::string source;
   std::optional<Interpolation> how;
   std::vector<ColumnRef> columns;
+  std::optional<ColumnSelection> selection;  ///< instead of `columns`
   std::vector<std::string> components;  ///< empty: the column names
   int line{0};
+  int frame_line{0};
 };
 
 struct ManifestFile {
@@ -57,6 +71,7 @@ struct ManifestPose {
   std::string link;
   RigidTransform X_LS;
   std::vector<Eigen::Vector2d> polygon;  ///< soles only
+  std::string side;  ///< "left", "right", or empty when the manifest does not say
   int line{0};
 };
 
@@ -72,6 +87,9 @@ struct Manifest {
   std::vector<ManifestPose> sensors;
   std::vector<ManifestPose> soles;
   std::vector<ManifestFile> files;
+  /// Joints the log lacks, held at a value [rad or m] (`fixed_joints: {name: value}`).
+  std::vector<std::pair<std::string, double>> fixed_joints;
+  int fixed_joints_line{0};
 };
 
 /// Parses a manifest; nullopt after errors (each with the manifest's line and column).

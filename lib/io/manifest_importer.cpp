@@ -3,13 +3,20 @@
 // (`format: hrpsys_datalogger`, `path: log`): it then supplies the model, sensor poses, soles,
 // settings and port map, and that importer reads the data.
 
+#include <fnmatch.h>
+
 #include <cstring>
+#include <map>
+#include <regex>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "io/builtin.h"
 #include "io/finish.h"
 #include "io/manifest.h"
+#include "io/missing_joints.h"
+#include "io/vector_components.h"
 #include "io/table_stream.h"
 #include "zmpkit/core/units.h"
 #include "zmpkit/model/loader.h"
@@ -61,6 +68,7 @@ class ManifestImporter final : public Importer {
     if (manifest->gap_factor) resolved.gap_factor = *manifest->gap_factor;
     resolved.settings = manifest->settings;
     for (const auto& [port, role] : manifest->ports) resolved.port_roles.emplace(port, role);
+    for (const auto& [joint, value] : manifest->fixed_joints) resolved.fixed_joints[joint] = value;
     const std::filesystem::path model_path = !options.model.empty() ? options.model : manifest->robot;
     if (!options.loaded_model && !model_path.empty()) {
       std::optional<RobotModel> model = LoadRobotModel(model_path, ModelLoadOptions{}, sink);
@@ -80,10 +88,16 @@ class ManifestImporter final : public Importer {
         return std::nullopt;
       }
       std::optional<ImportedTrial> imported = other->Read(manifest->input, resolved, sink);
-      if (imported) imported->report.notes.push_back(fmt::format("read through the manifest {}", manifest_path.string()));
+      if (imported) {
+        imported->report.notes.push_back(fmt::format("read through the manifest {}", manifest_path.string()));
+        ResolveJoints(*imported, resolved, manifest_path.string(), sink);
+      }
       return imported;
     }
-    return ReadCsv(*manifest, resolved, sink);
+    if (!CheckWrenchPairs(*manifest, sink)) return std::nullopt;
+    std::optional<ImportedTrial> imported = ReadCsv(*manifest, resolved, sink);
+    if (imported) ResolveJoints(*imported, resolved, manifest_path.string(), sink);
+    return imported;
   }
 
  private:
@@ -157,9 +171,14 @@ class ManifestImporter final : public Importer {
         channel.source = mc.source;
         channel.how = mc.how.value_or(DefaultInterpolation(mc.role));
         channel.to_si = mc.unit.empty() ? 1.0 : LookUpUnit(mc.unit)->to_si;
-        for (std::size_t k = 0; k < mc.columns.size(); ++k) {
+        std::vector<ColumnRef> refs = mc.columns;
+        if (mc.selection && !Select(*mc.selection, *shape, file.path, where, refs, sink)) {
+          file_ok = false;
+          continue;
+        }
+        for (std::size_t k = 0; k < refs.size(); ++k) {
           std::size_t column = 0;
-          if (!resolve(mc.columns[k], column)) {
+          if (!resolve(refs[k], column)) {
             file_ok = false;
             continue;
           }
@@ -168,6 +187,7 @@ class ManifestImporter final : public Importer {
                                        : column < shape->names.size() ? shape->names[column]
                                                                       : fmt::format("c{}", k));
         }
+        if (!OrderComponents(mc, where, channel, sink)) file_ok = false;
         spec.channels.push_back(std::move(channel));
       }
       if (!file_ok) {
@@ -196,6 +216,105 @@ class ManifestImporter final : public Importer {
     if (model_failed) return std::nullopt;
     return FinishTrial(manifest.name, std::move(assembled), std::move(model), options.settings.value_or(TrialSettings{}),
                        std::move(report), manifest.path.string(), sink);
+  }
+
+  // A wrench is a force and a moment: one without the other would drop its foot from the analysis
+  // without a word, so it is an error at the channel's line.
+  static bool CheckWrenchPairs(const Manifest& manifest, DiagnosticSink& sink) {
+    std::map<std::string, std::pair<int, int>> lines;  // sensor -> (force line, moment line)
+    for (const ManifestFile& file : manifest.files) {
+      for (const ManifestChannel& mc : file.channels) {
+        if (mc.role == Role::kFootForce) lines[mc.qualifier].first = mc.line;
+        if (mc.role == Role::kFootMoment) lines[mc.qualifier].second = mc.line;
+      }
+    }
+    bool ok = true;
+    for (const auto& [sensor, line] : lines) {
+      if (line.first > 0 && line.second > 0) continue;
+      const bool has_force = line.first > 0;
+      sink.Error(manifest.path.string(), has_force ? line.first : line.second, 0,
+                 fmt::format("{} of sensor \"{}\" without its {}: a foot needs both foot_force and foot_moment "
+                             "with the same qualifier",
+                             has_force ? "foot_force" : "foot_moment", sensor, has_force ? "foot_moment" : "foot_force"));
+      ok = false;
+    }
+    return ok;
+  }
+
+  // The columns a selection names, in file order, each by its header name (or index).
+  static bool Select(const ColumnSelection& selection, const TableShape& shape, const std::filesystem::path& file,
+                     const std::string& where, std::vector<ColumnRef>& refs, DiagnosticSink& sink) {
+    refs.clear();
+    std::string what;
+    if (selection.kind == ColumnSelection::Kind::kRange) {
+      what = fmt::format("range {}-{}", selection.first, selection.last);
+      if (selection.last > shape.columns) {
+        sink.Error(where, selection.line, selection.column,
+                   fmt::format("column {} of {}, which has {} columns", what, file.string(), shape.columns));
+        return false;
+      }
+      for (std::size_t c = selection.first; c <= selection.last; ++c) refs.push_back({{}, c, selection.line});
+      return true;
+    }
+    if (shape.names.empty()) {
+      sink.Error(where, selection.line, selection.column,
+                 fmt::format("{} has no header to match columns against: select them by a range, e.g. 8-109", file.string()));
+      return false;
+    }
+    std::regex pattern;
+    if (selection.kind == ColumnSelection::Kind::kRegex) {
+      what = fmt::format("regex \"{}\"", selection.pattern);
+      try {
+        pattern = std::regex(selection.pattern, std::regex::ECMAScript);
+      } catch (const std::regex_error& e) {
+        sink.Error(where, selection.line, selection.column, fmt::format("{} is not a regular expression: {}", what, e.what()));
+        return false;
+      }
+    } else {
+      what = fmt::format("match \"{}\"", selection.pattern);
+    }
+    for (std::size_t c = 0; c < shape.names.size(); ++c) {
+      const std::string& name = shape.names[c];
+      const bool hit = selection.kind == ColumnSelection::Kind::kRegex
+                           ? std::regex_match(name, pattern)
+                           : fnmatch(selection.pattern.c_str(), name.c_str(), 0) == 0;
+      if (hit) refs.push_back({name, 0, selection.line});
+    }
+    if (refs.empty()) {
+      sink.Error(where, selection.line, selection.column,
+                 fmt::format("{} selects no column of {} (a whole header name must match)", what, file.string()));
+      return false;
+    }
+    return true;
+  }
+
+  // A vector role's columns put in its canonical order by their names (vector_components.h): the
+  // manifest's `components:`, else the header names. Explicit names that do not map are an error;
+  // header names that do not are taken in the order given, with a warning.
+  static bool OrderComponents(const ManifestChannel& mc, const std::string& where, ChannelColumns& channel,
+                              DiagnosticSink& sink) {
+    const std::vector<std::string> canonical = CanonicalComponents(mc.role);
+    if (canonical.empty() || channel.columns.size() != channel.components.size()) return true;
+    std::string problem;
+    const std::optional<std::vector<std::size_t>> holder = MapComponents(mc.role, channel.components, problem);
+    if (!holder) {
+      const bool two_of_three = (mc.role == Role::kPlannedZmp || mc.role == Role::kTrueCop) && channel.columns.size() == 2;
+      if (!mc.components.empty() || (channel.columns.size() != canonical.size() && !two_of_three)) {
+        sink.Error(where, mc.line, 0, fmt::format("{}; name them with 'components:' ({})", problem, fmt::join(canonical, ", ")));
+        return false;
+      }
+      sink.Warning(where, mc.line, 0, fmt::format("{}: the column names ({}) do not say which is which, taken in the order "
+                                                  "given as {}; say it with 'components:'",
+                                                  ToString(mc.role), fmt::join(channel.components, ", "),
+                                                  fmt::join(canonical, ", ")));
+      channel.components.assign(canonical.begin(), canonical.begin() + static_cast<std::ptrdiff_t>(channel.columns.size()));
+      return true;
+    }
+    std::vector<std::size_t> columns;
+    for (const std::size_t k : *holder) columns.push_back(channel.columns[k]);
+    channel.columns = std::move(columns);
+    channel.components.assign(canonical.begin(), canonical.begin() + static_cast<std::ptrdiff_t>(holder->size()));
+    return true;
   }
 
   // The stamp_ns column becomes the stream's original stamps instead of a channel.

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "io/builtin.h"
+#include "io/missing_joints.h"
 #include "zmpkit/io/importer.h"
 
 namespace zmpkit {
@@ -110,6 +111,7 @@ std::optional<ImportedTrial> ImportTrial(const std::filesystem::path& path, cons
   if (imported) {
     imported->report.trial_path = path.string();
     imported->report.format = std::string(importer->name());
+    io::ResolveJoints(*imported, options, path.string(), sink);
   }
   return imported;
 }

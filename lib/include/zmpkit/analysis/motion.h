@@ -38,7 +38,10 @@ struct FootGeometry {
   std::string sole;       ///< the sole's name, empty when the model gives none
   int sensor_index{-1};   ///< into RobotModel::sensors
   int sole_index{-1};     ///< into RobotModel::soles, -1 when none
-  bool left{false};       ///< left of the base at the first sample (y > 0 in the base frame)
+  bool left{false};       ///< side == "left"
+  std::string side;       ///< "left" or "right" (FootSide: the manifest, else names, else +y)
+  std::string side_source;  ///< how: "manifest trial.yaml:8", "sensor name 'lfsensor'", "+y heuristic ..."
+  bool side_guessed{false};  ///< from the +y heuristic: the analysis warns
   /// The mass below the sensor (the sensor's link, when its CoM is below the sensor) and its CoM in
   /// the sensor frame, for RemoveForceSensorLinkOffset-style compensation.
   double mass_below_sensor_kg{0.0};
@@ -77,8 +80,15 @@ struct TrialMotion {
 };
 
 /// The feet of a trial: the model's force/torque sensors that have both foot_force and
-/// foot_moment channels, each paired with the sole on its link; left first.
+/// foot_moment channels, each paired with the sole on its link; left first. Each foot's side
+/// comes, in this order, from a manifest's `side:` on its sensor or sole, from a name (sensor,
+/// sole, then link: a first token l/L/left or l+leg/foot/f/fsensor/sole/ankle, a token left; the
+/// same for right), from the other foot's side when only one foot is decided, and last from
+/// the +y heuristic (left is furthest to +y in the base frame at q = 0, `side_guessed`).
 std::vector<FootGeometry> FindFeet(const Trial& trial, const RobotModel& model);
+
+/// "left", "right", or empty when `name` does not say (see FindFeet).
+std::string SideFromName(std::string_view name);
 
 /// The sample step of a trial's time base, or an error when it is not uniform within 1 %
 /// (the filters and derivatives assume one step; resample on import).

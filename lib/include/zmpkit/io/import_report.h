@@ -53,6 +53,11 @@ struct ImportReport {
   std::vector<Resampling> resamplings;
   std::vector<std::string> unknown;  ///< inputs found but not mapped to a role (hrpsys ports, ...)
   std::vector<std::string> notes;    ///< conversions applied ("zmp: base frame -> world", ...)
+  /// The trial's joint positions against the model's joints (ResolveJoints), by name:
+  bool joints_checked{false};
+  std::vector<std::string> missing_joints;    ///< model joints the log lacks
+  std::vector<std::string> held_joints;       ///< those held at a value: "HEAD_P = 0"
+  std::vector<std::string> unmatched_joints;  ///< logged joint_positions components no model joint has
 };
 
 /// A plain-text rendering of the report, one file per block, for `zmpkit info`.

@@ -34,6 +34,12 @@ struct ImportOptions {
   std::shared_ptr<const RobotModel> loaded_model;
   /// Settings for the trial (a manifest's); default: TrialSettings{}.
   std::optional<TrialSettings> settings;
+  /// Model joints the log lacks: an error at analysis (kError, the default), or held at 0 (kZero,
+  /// `--missing-joints zero`), each with a warning naming them.
+  enum class MissingJoints { kError, kZero };
+  MissingJoints missing_joints{MissingJoints::kError};
+  /// Joints held at a value [rad or m] when the log lacks them (a manifest's `fixed_joints:`).
+  std::map<std::string, double> fixed_joints;
 };
 
 /// A trial and the account of how it was imported.

@@ -84,6 +84,8 @@ struct Sensor {
   int id{-1};    ///< the file's sensor id (VRML sensorId), -1 if none
   int link{-1};  ///< the link the sensor is mounted on
   RigidTransform X_LS;  ///< the sensor frame in the link frame
+  std::string side;         ///< "left" or "right" when a manifest says so (`side:`), else empty
+  std::string side_origin;  ///< where `side` was given: "manifest trial.yaml:12"
 };
 
 std::string_view ToString(Sensor::Type type);
@@ -97,6 +99,8 @@ struct Sole {
   /// The contact polygon in the sole frame's xy plane, counter-clockwise seen from +z.
   std::vector<Eigen::Vector2d> polygon_F;
   std::string origin;  ///< how it was found: "box WAIST_LINK6 at line 1260", "rsdf LeftFoot", ...
+  std::string side;         ///< "left" or "right" when a manifest says so (`side:`), else empty
+  std::string side_origin;  ///< where `side` was given
 };
 
 struct RobotModel {
