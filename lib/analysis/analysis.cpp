@@ -229,21 +229,21 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
     // The wrench in the sensor frame, whatever frame it was logged in (wrench_frame.h).
     const Channel* logged_force = trial.Find(Role::kFootForce, foot.geometry.sensor);
     const Channel* logged_moment = trial.Find(Role::kFootMoment, foot.geometry.sensor);
-    std::string problem;
-    const std::optional<WrenchFrame> force_frame = ParseWrenchFrame(logged_force->frame, foot.geometry.sensor, problem);
-    const std::optional<WrenchFrame> moment_frame = ParseWrenchFrame(logged_moment->frame, foot.geometry.sensor, problem);
+    std::string frame_problem;
+    const std::optional<WrenchFrame> force_frame = ParseWrenchFrame(logged_force->frame, foot.geometry.sensor, frame_problem);
+    const std::optional<WrenchFrame> moment_frame = ParseWrenchFrame(logged_moment->frame, foot.geometry.sensor, frame_problem);
     const Sensor& sensor = model.sensors[static_cast<std::size_t>(foot.geometry.sensor_index)];
     if (force_frame && moment_frame && *force_frame != *moment_frame) {
-      problem = fmt::format("the force of {} is in the {} but its moment in the {}: give both in one frame",
+      frame_problem = fmt::format("the force of {} is in the {} but its moment in the {}: give both in one frame",
                             foot.geometry.sensor, Describe(*force_frame), Describe(*moment_frame));
     } else if (force_frame && force_frame->kind == WrenchFrame::Kind::kLink &&
                force_frame->link != model.links[static_cast<std::size_t>(sensor.link)].name) {
-      problem = fmt::format("the wrench of {} is in the frame of link {}, but the sensor is on {}: zmpkit takes "
+      frame_problem = fmt::format("the wrench of {} is in the frame of link {}, but the sensor is on {}: zmpkit takes "
                             "link:<the sensor's own link> only",
                             foot.geometry.sensor, force_frame->link, model.links[static_cast<std::size_t>(sensor.link)].name);
     }
-    if (!problem.empty()) {
-      sink.Error(path, 0, 0, problem);
+    if (!frame_problem.empty()) {
+      sink.Error(path, 0, 0, frame_problem);
       return std::nullopt;
     }
     Channel sensor_force, sensor_moment;

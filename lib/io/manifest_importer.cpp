@@ -298,7 +298,7 @@ class ManifestImporter final : public Importer {
     std::string problem;
     const std::optional<std::vector<std::size_t>> holder = MapComponents(mc.role, channel.components, problem);
     if (!holder) {
-      const bool two_of_three = (mc.role == Role::kPlannedZmp || mc.role == Role::kTrueCop) && channel.columns.size() == 2;
+      const bool two_of_three = AcceptsXyOnly(mc.role) && channel.columns.size() == 2;
       if (!mc.components.empty() || (channel.columns.size() != canonical.size() && !two_of_three)) {
         sink.Error(where, mc.line, 0, fmt::format("{}; name them with 'components:' ({})", problem, fmt::join(canonical, ", ")));
         return false;

@@ -62,6 +62,21 @@ int Which(const Aliases& aliases, const std::string& name) {
 
 }  // namespace
 
+bool AcceptsXyOnly(Role role) {
+  switch (role) {
+    case Role::kPlannedZmp:
+    case Role::kTrueCop:
+    case Role::kBasePosition:
+    case Role::kLinkPosition:
+    case Role::kComPosition:
+    case Role::kPlannedCom:
+    case Role::kTrueCom:
+      return true;
+    default:
+      return false;
+  }
+}
+
 std::vector<std::string> CanonicalComponents(Role role) {
   std::vector<std::string> names;
   for (const auto& spellings : AliasesOf(role)) names.push_back(spellings.front());
@@ -71,8 +86,8 @@ std::vector<std::string> CanonicalComponents(Role role) {
 std::optional<std::vector<std::size_t>> MapComponents(Role role, const std::vector<std::string>& names,
                                                       std::string& problem) {
   Aliases aliases = AliasesOf(role);
-  // A ZMP or CoP may be logged as x, y only (on the ZMP plane).
-  if ((role == Role::kPlannedZmp || role == Role::kTrueCop) && names.size() == 2) aliases.pop_back();
+  // A point may be logged as x, y only (a ZMP or CoP on its plane, a ground projection).
+  if (AcceptsXyOnly(role) && names.size() == 2) aliases.pop_back();
   const std::size_t n = aliases.size();
   std::vector<std::size_t> holder(n, names.size());
   for (std::size_t c = 0; c < names.size(); ++c) {

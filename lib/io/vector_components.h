@@ -15,6 +15,9 @@ namespace zmpkit::io {
 /// roles whose components are not a fixed vector (joints, other).
 std::vector<std::string> CanonicalComponents(Role role);
 
+/// Points (positions, ZMPs, CoPs, CoMs) may come as x, y only.
+bool AcceptsXyOnly(Role role);
+
 /// For each canonical component of `role`, which of `names` holds it; nullopt when the names do not
 /// map one to one (`problem` says which are missing or repeated). Names are compared without case
 /// and without non-letters, whole or by their last part ("base_rpy.roll", "lf_fx"):

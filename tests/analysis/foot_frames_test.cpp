@@ -9,6 +9,7 @@
 #include "zmpkit/analysis/analysis.h"
 #include "zmpkit/analysis/wrench_frame.h"
 #include "zmpkit/model/kinematics.h"
+#include "zmpkit/core/units.h"
 #include "zmpkit/model/loader.h"
 
 namespace zmpkit {
@@ -238,6 +239,38 @@ TEST(FootSides, ABaseFrameWithXBackwardKeepsTheNamedSides) {
   EXPECT_EQ(fixed[0].side_source, "manifest trial.yaml:9");
   EXPECT_EQ(fixed[1].side, "right");
   EXPECT_EQ(fixed[1].side_source, "the other foot (ft_a) is left");
+}
+
+// The real models: OpenHRP's SampleRobot (lfsensor, rfsensor) and JVRC-1 (sensors lfsensor and
+// rfsensor, soles L_ANKLE_P_S and R_ANKLE_P_S from its rsdf files). Each foot sensor's name gives
+// its side, and it agrees with where the foot is (+y in the base frame for left).
+void ExpectNamedSidesAgreeWithTheirPlace(const std::filesystem::path& file) {
+  CollectingSink sink;
+  std::optional<RobotModel> model = LoadRobotModel(file, {}, sink);
+  ASSERT_TRUE(model) << file;
+  KinematicsData data = MakeKinematicsData(*model);
+  const RigidTransform X_WB = DefaultBasePose(*model);
+  CalcForwardKinematics(*model, X_WB, std::vector<double>(static_cast<std::size_t>(model->nq()), 0.0), data);
+  int feet = 0;
+  for (const char* name : {"lfsensor", "rfsensor"}) {
+    const Sensor* sensor = model->FindSensor(name);
+    ASSERT_NE(sensor, nullptr) << name;
+    const std::string side = SideFromName(sensor->name);
+    const double y = (X_WB.inverse() * CalcSensorPose(*model, data, *sensor).p).y();
+    EXPECT_EQ(side, y > 0 ? "left" : "right") << file << " " << name;
+    if (const Sole* sole = model->FindSoleOnLink(sensor->link)) {
+      EXPECT_EQ(SideFromName(sole->name), side) << sole->name;
+    }
+    ++feet;
+  }
+  EXPECT_EQ(feet, 2);
+}
+
+TEST(FootSides, RealModelsNameTheirFeet) {
+  ZMPKIT_SHARED_DATA_OR_SKIP(sample1, "openhrp3-samplerobot/sample1.wrl");
+  ExpectNamedSidesAgreeWithTheirPlace(sample1);
+  ZMPKIT_SHARED_DATA_OR_SKIP(jvrc1, "jvrc1/jvrc1.urdf");
+  ExpectNamedSidesAgreeWithTheirPlace(jvrc1);
 }
 
 }  // namespace

@@ -64,5 +64,44 @@ TEST(IoCli, ExportThenInfoGivesTheSameTrial) {
   EXPECT_EQ(RunCli("export " + pos.string() + " --out /proc/zmpkit_cannot_write").exit_code, 4);
 }
 
+TEST(IoCli, InfoShowsWhatTheTrialResolved) {
+  const std::string trial = testing::Samples("trials/walk4-stabilized").string();
+  const CliRun text = RunCli("info " + trial);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("resolved with the model 'zmpbot'"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("  foot lfsensor (left, from the sensor name 'lfsensor'): sensor on link LLEG_ANKLE_R, "
+                          "p [0.0000, 0.0000, -0.0600] m, rpy [0.0000, 0.0000, 0.0000] rad; sole left; wrench frame lfsensor"),
+            std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("  sole right on link RLEG_ANKLE_R: p [0.0200, 0.0000, -0.1000] m"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("  ZMP plane z = 0.0000 m; soles at q = 0 (default base pose): left "), std::string::npos) << text.out;
+  const CliRun json = RunCli("info " + trial + " --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  ASSERT_EQ(j["resolved"]["feet"].size(), 2u);
+  EXPECT_EQ(j["resolved"]["feet"][1]["sensor"], "rfsensor");
+  EXPECT_EQ(j["resolved"]["feet"][1]["side"], "right");
+  EXPECT_EQ(j["resolved"]["feet"][1]["side_guessed"], false);
+  EXPECT_EQ(j["resolved"]["soles"][0]["polygon_m"].size(), 4u);
+  EXPECT_TRUE(j["missing_joints"].empty());
+}
+
+TEST(IoCli, MissingJointsAreListedAndHeldWithTheOption) {
+  const std::string dir = TempDir("missing");
+  std::ofstream(dir + "/a.csv") << "t,LLEG_HIP_Y,EXTRA\n0,0,1\n0.01,0,1\n";
+  std::ofstream(dir + "/trial.yaml") << "zmpkit_trial: 1\nrobot: " << testing::Samples("robot/zmpbot.wrl").string()
+                                     << "\nsettings: {fixed_base: true}\nfiles:\n  - path: a.csv\n    time: t\n"
+                                        "    channels:\n      - {role: joint_positions, columns: 2-3}\n";
+  const CliRun listed = RunCli("info " + dir);
+  ASSERT_EQ(listed.exit_code, 0) << listed.err;
+  EXPECT_NE(listed.out.find("model joints not in the log (11): LLEG_HIP_R, "), std::string::npos) << listed.out;
+  EXPECT_NE(listed.out.find("logged joints the model does not have (1): EXTRA"), std::string::npos) << listed.out;
+  EXPECT_EQ(RunCli("analyze " + dir).exit_code, 3);
+  const CliRun held = RunCli("info " + dir + " --missing-joints zero");
+  ASSERT_EQ(held.exit_code, 0) << held.err;
+  EXPECT_NE(held.err.find("11 of the model's joints are not in the log and are held fixed: LLEG_HIP_R = 0"),
+            std::string::npos) << held.err;
+  EXPECT_NE(RunCli("info " + dir + " --missing-joints maybe").exit_code, 0);
+}
+
 }  // namespace
 }  // namespace zmpkit

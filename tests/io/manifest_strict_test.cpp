@@ -140,7 +140,7 @@ TEST(ManifestStrict, ExplicitComponentsThatNameNoAxisAreAnError) {
             "      - {role: base_rpy, columns: [a, b, c], components: [roll, roll, yaw]}\n");
   CollectingSink sink;
   EXPECT_FALSE(ImportTrial(dir, {}, sink));
-  EXPECT_NE(AllText(sink).find("trial.yaml:6:9: error: components \"roll\" and \"roll\" of base_rpy both name roll"),
+  EXPECT_NE(AllText(sink).find("trial.yaml:6: error: components \"roll\" and \"roll\" of base_rpy both name roll"),
             std::string::npos) << AllText(sink);
 }
 
@@ -167,8 +167,8 @@ TEST(ManifestStrict, ForceWithoutMomentIsAnError) {
   CollectingSink sink;
   EXPECT_FALSE(ImportTrial(dir, {}, sink));
   const std::string text = AllText(sink);
-  EXPECT_NE(text.find("trial.yaml:6:0: error: foot_force of sensor \"lf\" without its foot_moment"), std::string::npos) << text;
-  EXPECT_NE(text.find("trial.yaml:7:0: error: foot_moment of sensor \"rf\" without its foot_force"), std::string::npos) << text;
+  EXPECT_NE(text.find("trial.yaml:6: error: foot_force of sensor \"lf\" without its foot_moment"), std::string::npos) << text;
+  EXPECT_NE(text.find("trial.yaml:7: error: foot_moment of sensor \"rf\" without its foot_force"), std::string::npos) << text;
 }
 
 TEST(ManifestStrict, FramesAreCheckedForTheirRole) {
@@ -310,7 +310,7 @@ TEST(ManifestStrict, SideMustBeLeftOrRight) {
   WriteFile(dir / "trial.yaml", "zmpkit_trial: 1\nsensors:\n  - {name: s, link: L, side: port}\nfiles:\n  - path: a.csv\n    time: t\n");
   CollectingSink sink;
   EXPECT_FALSE(ImportTrial(dir, {}, sink));
-  EXPECT_NE(AllText(sink).find("trial.yaml:3:35: error: side \"port\", expected left or right"), std::string::npos)
+  EXPECT_NE(AllText(sink).find("trial.yaml:3:30: error: side \"port\", expected left or right"), std::string::npos)
       << AllText(sink);
 }
 
