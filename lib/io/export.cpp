@@ -113,6 +113,7 @@ bool ExportTrial(const Trial& trial, const std::filesystem::path& out_dir, Diagn
       out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << sensor.name << YAML::Key << "link" << YAML::Value
           << LinkName(*model, sensor.link);
       EmitPose(out, sensor.X_LS);
+      if (!sensor.side.empty()) out << YAML::Key << "side" << YAML::Value << sensor.side;
       out << YAML::EndMap;
     }
     out << YAML::EndSeq << YAML::Key << "soles" << YAML::Value << YAML::BeginSeq;
@@ -124,7 +125,9 @@ bool ExportTrial(const Trial& trial, const std::filesystem::path& out_dir, Diagn
       for (const Eigen::Vector2d& v : sole.polygon_F) {
         out << YAML::Flow << YAML::BeginSeq << io::ExactText(v.x()) << io::ExactText(v.y()) << YAML::EndSeq;
       }
-      out << YAML::EndSeq << YAML::EndMap;
+      out << YAML::EndSeq;
+      if (!sole.side.empty()) out << YAML::Key << "side" << YAML::Value << sole.side;
+      out << YAML::EndMap;
     }
     out << YAML::EndSeq;
   }

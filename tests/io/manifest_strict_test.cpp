@@ -314,5 +314,28 @@ TEST(ManifestStrict, SideMustBeLeftOrRight) {
       << AllText(sink);
 }
 
+TEST(ManifestStrict, ASideReachesTheModelAndSurvivesExport) {
+  const auto dir = FreshDir();
+  WriteFile(dir / "a.csv", "t,x\n0,1\n0.01,1\n");
+  WriteFile(dir / "trial.yaml", "zmpkit_trial: 1\nrobot: " + Robot() +
+                                    "\nsensors:\n  - {name: lfsensor, link: LLEG_ANKLE_R, translation: [0, 0, -0.06], side: right}\n"
+                                    "soles:\n  - {name: left, link: LLEG_ANKLE_R, side: left}\n"
+                                    "settings: {fixed_base: true}\nfiles:\n  - path: a.csv\n    time: t\n    channels:\n"
+                                    "      - {role: other, qualifier: x, columns: [x]}\n");
+  CollectingSink sink;
+  const auto imported = ImportTrial(dir, ImportOptions{}, sink);
+  ASSERT_TRUE(imported) << AllText(sink);
+  const Sensor* sensor = imported->trial.model()->FindSensor("lfsensor");
+  ASSERT_NE(sensor, nullptr);
+  EXPECT_EQ(sensor->side, "right");
+  EXPECT_EQ(sensor->side_origin, "manifest trial.yaml:4");
+  const auto out = FreshDir() / "export";
+  ASSERT_TRUE(ExportTrial(imported->trial, out, sink)) << AllText(sink);
+  const auto again = ImportTrial(out, ImportOptions{}, sink);
+  ASSERT_TRUE(again) << AllText(sink);
+  EXPECT_EQ(again->trial.model()->FindSensor("lfsensor")->side, "right");
+  EXPECT_EQ(again->trial.model()->soles[0].side, "left");
+}
+
 }  // namespace
 }  // namespace zmpkit
