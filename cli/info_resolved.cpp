@@ -37,10 +37,13 @@ nlohmann::json PoseJson(const RigidTransform& X) {
   return {{"p_m", {X.p.x(), X.p.y(), X.p.z()}}, {"rpy_rad", {rpy.x(), rpy.y(), rpy.z()}}};
 }
 
+// Text to 4 decimals, without "-0.0000" for a value that rounds to zero.
+double Shown(double value) { return std::abs(value) < 5e-5 ? 0.0 : value; }
+
 std::string PoseText(const RigidTransform& X) {
   const Eigen::Vector3d rpy = RotationToRpy(X.R);
-  return fmt::format("p [{:.4f}, {:.4f}, {:.4f}] m, rpy [{:.4f}, {:.4f}, {:.4f}] rad", X.p.x(), X.p.y(), X.p.z(), rpy.x(),
-                     rpy.y(), rpy.z());
+  return fmt::format("p [{:.4f}, {:.4f}, {:.4f}] m, rpy [{:.4f}, {:.4f}, {:.4f}] rad", Shown(X.p.x()), Shown(X.p.y()),
+                     Shown(X.p.z()), Shown(rpy.x()), Shown(rpy.y()), Shown(rpy.z()));
 }
 
 }  // namespace
@@ -67,10 +70,10 @@ std::string DescribeResolved(const Trial& trial) {
                        fmt::join(vertices, " "), sole.origin.empty() ? "" : fmt::format(" ({})", sole.origin));
   }
   const double plane = trial.settings().zmp_plane_height;
-  out += fmt::format("  ZMP plane z = {:.4f} m", plane);
+  out += fmt::format("  ZMP plane z = {:.4f} m", Shown(plane));
   if (!heights.empty()) {
     std::vector<std::string> parts;
-    for (const SoleHeight& h : heights) parts.push_back(fmt::format("{} {:.4f} m", h.name, h.z));
+    for (const SoleHeight& h : heights) parts.push_back(fmt::format("{} {:.4f} m", h.name, Shown(h.z)));
     out += fmt::format("; soles at q = 0 (default base pose): {}", fmt::join(parts, ", "));
   }
   out += "\n";
