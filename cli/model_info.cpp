@@ -108,6 +108,17 @@ nlohmann::json ModelJson(const RobotModel& model, ModelFormat format, const Mode
   }
   nlohmann::json warnings = nlohmann::json::array();
   for (const Diagnostic& d : sink.diagnostics()) warnings.push_back(Format(d));
+  // What the loader ignored, repaired or guessed: its warnings and notes, each with where it stands,
+  // so a script can list them without parsing the diagnostic lines.
+  nlohmann::json ignored = nlohmann::json::array();
+  for (const Diagnostic& d : sink.diagnostics()) {
+    if (d.severity == Severity::kError) continue;
+    ignored.push_back({{"severity", d.severity == Severity::kWarning ? "warning" : "note"},
+                       {"file", d.path},
+                       {"line", d.line},
+                       {"column", d.column},
+                       {"message", d.message}});
+  }
   return {{"name", model.name},
           {"source", model.source_path},
           {"format", ToString(format)},
@@ -122,6 +133,7 @@ nlohmann::json ModelJson(const RobotModel& model, ModelFormat format, const Mode
           {"sensors", sensors},
           {"soles", soles},
           {"diagnostics", warnings},
+          {"ignored", ignored},
           {"units", "SI: m, kg, rad; poses are translation [m] and roll-pitch-yaw [rad] in the parent frame"}};
 }
 
@@ -180,7 +192,7 @@ int RunModelInfo(const ModelInfoOptions& options) {
 }  // namespace
 
 void RegisterModelVerbs(CLI::App& app, VerbRunner& runner) {
-  CLI::App* model = app.add_subcommand("model", "Inspect robot models (OpenHRP VRML97, URDF, MJCF)");
+  CLI::App* model = app.add_subcommand("model", "Inspect robot models (OpenHRP VRML97, URDF, MJCF, SDF, Choreonoid .body, RBDL Lua)");
   model->require_subcommand(1);
 
   auto options = std::make_shared<ModelInfoOptions>();
@@ -188,7 +200,7 @@ void RegisterModelVerbs(CLI::App& app, VerbRunner& runner) {
       "info",
       "Describe a robot model: its name, total mass, DOF, joints in order with axis and limits, sensors with "
       "parent link and pose, soles with their polygon, and the CoM at the zero configuration");
-  info->add_option("FILE", options->path, "Model file: .wrl (OpenHRP VRML97), .urdf, or .xml (MJCF)")
+  info->add_option("FILE", options->path, "Model file: .wrl (OpenHRP VRML97), .urdf, .xml (MJCF), .sdf/.world (SDF), .body (Choreonoid), .lua (RBDL)")
       ->required();
   info->add_flag("--json", options->json, "Print JSON on stdout instead of text (diagnostics stay on stderr)");
   info->add_option("--sole-file", options->sole_files,

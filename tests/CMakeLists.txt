@@ -51,6 +51,10 @@ zmpkit_add_test(sdf_loader_test SOURCES model/sdf_loader_test.cpp)
 target_include_directories(sdf_loader_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/model/sdf's private header
 add_dependencies(sdf_loader_test zmpkit_cli)
 
+# Every model in ../shared/data (five formats, written by other tools) loads with its file's mass sum
+zmpkit_add_test(model_corpus_test SOURCES model/model_corpus_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(model_corpus_test zmpkit_cli)
+
 # Sample robot: VRML, URDF and MJCF twins agree
 zmpkit_add_test(sample_robot_twins_test SOURCES model/sample_robot_twins_test.cpp)
 
