@@ -3,7 +3,7 @@ add_executable(zmpkit_cli
   main.cpp
   exit_codes.cpp
   model_info.cpp
-  info.cpp export.cpp  # zmpkit info / export (importers)
+  info.cpp export.cpp time_base_options.h  # zmpkit info / export (importers); the time-base options of every verb
   simulate.cpp  # zmpkit simulate (samples/sim)
   analyze.cpp analysis_options.cpp  # zmpkit analyze (lib/analysis)
   figures.cpp  # zmpkit figures (lib/render)

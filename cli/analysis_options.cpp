@@ -7,8 +7,6 @@
 
 namespace zmpkit::cli {
 
-std::optional<ImportedTrial> ImportForCli(const std::string& path, const std::string& format, const std::string& model);
-
 AnalysisOptions AnalysisCommandLine::Resolved() const {
   AnalysisOptions resolved = options;
   resolved.derivatives.lowpass.enabled = !no_lowpass;
@@ -26,6 +24,7 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisCommandLine& c) {
   cmd->add_option("TRIAL", c.path, "A trial: a folder with trial.yaml, a manifest, or a log file / base name")->required();
   cmd->add_option("--format", c.format, "Force an importer");
   cmd->add_option("--model", c.model, "A robot model, overriding the trial's");
+  AddTimeBaseOptions(cmd, c.time_base);
   cmd->add_option("--lowpass-hz", o.derivatives.lowpass.cutoff_hz, "Motion smoothing: Butterworth cut-off [Hz]")
       ->capture_default_str();
   cmd->add_option("--lowpass-order", o.derivatives.lowpass.order, "Motion smoothing: Butterworth order (run twice)")
@@ -55,7 +54,7 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisCommandLine& c) {
 
 std::optional<AnalyzedTrial> ImportAndAnalyzeTrial(const AnalysisCommandLine& line, std::string_view verb,
                                                    int& exit_code) {
-  std::optional<ImportedTrial> imported = ImportForCli(line.path, line.format, line.model);
+  std::optional<ImportedTrial> imported = ImportForCli(line.path, line.format, line.model, line.time_base);
   if (!imported) {
     exit_code = kBadInput;
     return std::nullopt;

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "time_base_options.h"
 #include "zmpkit/analysis/analysis.h"
 #include "zmpkit/io/importer.h"
 
@@ -16,6 +17,7 @@ struct AnalysisCommandLine {
   std::string path, format, model;
   bool no_savitzky_golay{false}, no_lowpass{false}, no_mass_compensation{false};
   double wrench_lowpass_hz{0.0};
+  TimeBaseCommandLine time_base;
   AnalysisOptions options;
 
   /// The options with the on/off flags applied.

@@ -7,13 +7,12 @@
 #include <fmt/format.h>
 
 #include "exit_codes.h"
+#include "time_base_options.h"
 #include "verbs.h"
 #include "zmpkit/io/export.h"
 #include "zmpkit/io/importer.h"
 
 namespace zmpkit::cli {
-
-std::optional<ImportedTrial> ImportForCli(const std::string& path, const std::string& format, const std::string& model);
 
 namespace {
 struct ExportOptions {
@@ -21,6 +20,7 @@ struct ExportOptions {
   std::string out;
   std::string format;
   std::string model;
+  TimeBaseCommandLine time_base;
 };
 }  // namespace
 
@@ -31,9 +31,10 @@ void RegisterExportVerb(CLI::App& app, VerbRunner& runner) {
   command->add_option("--out", options->out, "The folder to write trial.csv and trial.yaml into")->required();
   command->add_option("--format", options->format, "Force an importer");
   command->add_option("--model", options->model, "A robot model for joint and sensor names");
+  AddTimeBaseOptions(command, options->time_base);
   command->callback([options, &runner] {
     runner = [options] {
-      std::optional<ImportedTrial> imported = ImportForCli(options->path, options->format, options->model);
+      std::optional<ImportedTrial> imported = ImportForCli(options->path, options->format, options->model, options->time_base);
       if (!imported) return static_cast<int>(kBadInput);
       CollectingSink sink;
       const bool ok = ExportTrial(imported->trial, options->out, sink);

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exit_codes.h"
+#include "time_base_options.h"
 #include "verbs.h"
 #include "zmpkit/io/importer.h"
 #include "zmpkit/model/robot_model.h"
@@ -23,6 +24,7 @@ struct InfoOptions {
   std::string format;
   std::string model;
   bool json{false};
+  TimeBaseCommandLine time_base;
 };
 
 nlohmann::json ReportJson(const ImportReport& report, const Trial& trial) {
@@ -88,10 +90,11 @@ std::string DescribeChannels(const Trial& trial) {
 
 }  // namespace
 
-/// Imports a trial for a verb; prints diagnostics; nullopt means "exit with kBadInput".
-std::optional<ImportedTrial> ImportForCli(const std::string& path, const std::string& format, const std::string& model) {
+std::optional<ImportedTrial> ImportForCli(const std::string& path, const std::string& format, const std::string& model,
+                                          const TimeBaseCommandLine& time_base) {
   CollectingSink sink;
   ImportOptions options;
+  time_base.ApplyTo(options);
   options.format = format;
   options.model = model;
   std::optional<ImportedTrial> imported = ImportTrial(path, options, sink);
@@ -106,9 +109,10 @@ void RegisterIoVerbs(CLI::App& app, VerbRunner& runner) {
   info->add_flag("--json", options->json, "Print the summary as JSON on stdout");
   info->add_option("--format", options->format, "Force an importer (zmpkit_csv, delimited, hrpsys_seqplay, hrpsys_datalogger, openhrp_log, grxui_csv)");
   info->add_option("--model", options->model, "A robot model for joint and sensor names");
+  AddTimeBaseOptions(info, options->time_base);
   info->callback([options, &runner] {
     runner = [options] {
-      std::optional<ImportedTrial> imported = ImportForCli(options->path, options->format, options->model);
+      std::optional<ImportedTrial> imported = ImportForCli(options->path, options->format, options->model, options->time_base);
       if (!imported) return static_cast<int>(kBadInput);
       if (options->json) {
         fmt::print("{}\n", ReportJson(imported->report, imported->trial).dump(2));

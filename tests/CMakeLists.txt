@@ -43,7 +43,7 @@ zmpkit_add_test(sample_robot_twins_test SOURCES model/sample_robot_twins_test.cp
 
 # io: importers
 zmpkit_add_test(io_test SOURCES io/text_table_test.cpp io/hrpsys_test.cpp io/csv_manifest_test.cpp
-  io/openhrp_log_test.cpp io/broken_corpus_test.cpp)
+  io/openhrp_log_test.cpp io/broken_corpus_test.cpp io/time_base_test.cpp)
 target_include_directories(io_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/io's private headers
 zmpkit_add_test(io_cli_test SOURCES cli/io_cli_test.cpp)
 add_dependencies(io_cli_test zmpkit_cli)

@@ -20,23 +20,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Adds or removes whole turns so consecutive angles differ by less than π: a yaw logged in
-// [-π, π] that wraps would otherwise differentiate into a spike.
-void UnwrapAngles(std::span<double> angle) {
-  double offset = 0.0;
-  double previous = kNaN;
-  for (double& a : angle) {
-    if (!std::isfinite(a)) continue;
-    double value = a + offset;
-    if (std::isfinite(previous)) {
-      while (value - previous > std::numbers::pi) { value -= 2 * std::numbers::pi; offset -= 2 * std::numbers::pi; }
-      while (value - previous < -std::numbers::pi) { value += 2 * std::numbers::pi; offset += 2 * std::numbers::pi; }
-    }
-    a = value;
-    previous = value;
-  }
-}
-
 // The base's pose and velocities for `count` samples, into KinematicsLanes' base rows (kBaseRows,
 // a column per sample): R = Rz(yaw) Ry(pitch) Rx(roll) from the angles' sines and cosines (rows
 // roll, pitch, yaw), p, ω = ẏaw e_z + Rz ṗitch e_y + Rz Ry ṙoll e_x and v = ṗ from the smoothed
@@ -286,11 +269,13 @@ std::optional<double> UniformStep(const TimeBase& time, DiagnosticSink& sink, co
   const double dt = (time.t.back() - time.t.front()) / static_cast<double>(time.size() - 1);
   for (std::size_t k = 1; k < time.size(); ++k) {
     const double step = time.t[k] - time.t[k - 1];
-    if (std::abs(step - dt) > 0.01 * dt) {
+    if (std::abs(step - dt) > kUniformStepTolerance * dt) {
       sink.Error(path, 0, 0,
                  fmt::format("the time base is not uniform: the step before t = {:.6f} s is {:.6g} s against a mean of "
-                             "{:.6g} s; the analysis expects one step within 1 % (resample the trial on import)",
-                             time.t[k], step, dt));
+                             "{:.6g} s; the analysis expects one step within {} % (zmpkit's importers put an irregular "
+                             "log onto a uniform grid, or one at --resample HZ: a trial built another way must be "
+                             "uniform)",
+                             time.t[k], step, dt, 100 * kUniformStepTolerance));
       return std::nullopt;
     }
   }

@@ -1,6 +1,9 @@
 #include "zmpkit/core/frames.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 namespace zmpkit {
 
@@ -28,6 +31,40 @@ Eigen::Vector3d RotationToRpy(const Eigen::Matrix3d& R) {
 
 Eigen::Matrix3d QuaternionWxyzToRotation(double w, double x, double y, double z) {
   return Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+}
+
+void UnwrapAngles(std::span<double> angle) {
+  constexpr double kTurn = 2 * std::numbers::pi;
+  double offset = 0.0;
+  double previous = std::numeric_limits<double>::quiet_NaN();
+  for (double& a : angle) {
+    if (!std::isfinite(a)) continue;
+    double value = a + offset;
+    if (std::isfinite(previous)) {
+      // Whole turns at once: a step of many turns (a counter logged as an angle) costs one division.
+      const double turns = std::round((value - previous) / kTurn);
+      value -= turns * kTurn;
+      offset -= turns * kTurn;
+    }
+    a = value;
+    previous = value;
+  }
+}
+
+Eigen::Vector4d SlerpWxyz(const Eigen::Vector4d& q0, const Eigen::Vector4d& q1, double alpha) {
+  const Eigen::Vector4d a = q0.normalized();
+  Eigen::Vector4d b = q1.normalized();
+  double cos_theta = a.dot(b);
+  if (cos_theta < 0.0) {
+    b = -b;
+    cos_theta = -cos_theta;
+  }
+  if (!std::isfinite(cos_theta)) return Eigen::Vector4d::Constant(std::numeric_limits<double>::quiet_NaN());
+  // Near-equal rotations: sin θ → 0, and the linear blend (renormalized) is the slerp to rounding.
+  if (cos_theta > 1.0 - 1e-12) return (a + alpha * (b - a)).normalized();
+  const double theta = std::acos(std::min(cos_theta, 1.0));
+  const double s = std::sin(theta);
+  return (std::sin((1.0 - alpha) * theta) / s) * a + (std::sin(alpha * theta) / s) * b;
 }
 
 Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {

@@ -3,12 +3,29 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "zmpkit/core/frames.h"
 
 namespace zmpkit::io {
 
+const char* ToString(Interpolation how) {
+  switch (how) {
+    case Interpolation::kLinear: return "linear";
+    case Interpolation::kHold: return "hold";
+    case Interpolation::kAngle: return "angle";
+    case Interpolation::kQuaternion: return "slerp";
+  }
+  return "linear";
+}
+
 Interpolation DefaultInterpolation(Role role) {
-  return role == Role::kPlannedContact ? Interpolation::kHold : Interpolation::kLinear;
+  switch (role) {
+    case Role::kPlannedContact: return Interpolation::kHold;
+    case Role::kBaseRpy: return Interpolation::kAngle;
+    case Role::kBaseQuaternion: return Interpolation::kQuaternion;
+    default: return Interpolation::kLinear;
+  }
 }
 
 double MedianStep(std::span<const double> t) {
@@ -26,6 +43,24 @@ Series Resample(std::span<const double> t_src, const Series& src, std::span<cons
   masked = 0;
   const std::size_t n = t_src.size();
   const std::size_t m = src.components();
+  // Angles are unwrapped once, on a copy, so that no straight line runs across ±π; the result
+  // stays unwrapped (continuous), which is what the analysis differentiates anyway.
+  Eigen::MatrixXd unwrapped;
+  const Eigen::MatrixXd* values = &src.values();
+  if (how == Interpolation::kAngle) {
+    unwrapped = src.values();
+    std::vector<double> row(n);
+    for (Eigen::Index c = 0; c < unwrapped.rows(); ++c) {
+      for (std::size_t i = 0; i < n; ++i) row[i] = unwrapped(c, static_cast<Eigen::Index>(i));
+      UnwrapAngles(row);
+      for (std::size_t i = 0; i < n; ++i) unwrapped(c, static_cast<Eigen::Index>(i)) = row[i];
+    }
+    values = &unwrapped;
+  }
+  const bool slerp = how == Interpolation::kQuaternion && m == 4;
+  const auto value = [values](std::size_t c, std::size_t i) {
+    return (*values)(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(i));
+  };
   // Stamps printed with fewer digits than the master's may differ from it by rounding only.
   constexpr double kSameStamp = 1e-9;  // [s]
   std::size_t i = 0;  // t_src[i] <= tau < t_src[i+1], advanced monotonically
@@ -37,7 +72,7 @@ Series Resample(std::span<const double> t_src, const Series& src, std::span<cons
     }
     while (i + 1 < n && t_src[i + 1] <= tau + kSameStamp) ++i;
     if (std::abs(t_src[i] - tau) <= kSameStamp || i + 1 == n) {
-      for (std::size_t c = 0; c < m; ++c) out.Set(c, k, src.value(c, i));
+      for (std::size_t c = 0; c < m; ++c) out.Set(c, k, value(c, i));
       continue;
     }
     if (t_src[i + 1] - t_src[i] > max_step) {  // inside a gap of the source
@@ -45,15 +80,103 @@ Series Resample(std::span<const double> t_src, const Series& src, std::span<cons
       continue;
     }
     if (how == Interpolation::kHold) {
-      for (std::size_t c = 0; c < m; ++c) out.Set(c, k, src.value(c, i));
+      for (std::size_t c = 0; c < m; ++c) out.Set(c, k, value(c, i));
       continue;
     }
     const double alpha = (tau - t_src[i]) / (t_src[i + 1] - t_src[i]);
+    if (slerp) {
+      const Eigen::Vector4d q = SlerpWxyz(values->col(static_cast<Eigen::Index>(i)),
+                                          values->col(static_cast<Eigen::Index>(i + 1)), alpha);
+      for (std::size_t c = 0; c < 4; ++c) out.Set(c, k, q[static_cast<Eigen::Index>(c)]);  // NaN stays NaN
+      continue;
+    }
     for (std::size_t c = 0; c < m; ++c) {
-      out.Set(c, k, src.value(c, i) + alpha * (src.value(c, i + 1) - src.value(c, i)));  // NaN stays NaN
+      out.Set(c, k, value(c, i) + alpha * (value(c, i + 1) - value(c, i)));  // NaN stays NaN
     }
   }
   return out;
+}
+
+std::vector<double> PlanTimeBase(std::span<const double> t, const ImportOptions& options, TimeBaseChange& change,
+                                 std::string& note) {
+  change = TimeBaseChange{};
+  note.clear();
+  const std::size_t n = t.size();
+  change.samples_logged = n;
+  change.samples = n;
+  std::vector<double> logged(t.begin(), t.end());
+  if (n < 3) return logged;
+  const double median = MedianStep(t);
+  const double mean = (t[n - 1] - t[0]) / static_cast<double>(n - 1);
+  change.min_step_s = change.max_step_s = t[1] - t[0];
+  for (std::size_t k = 1; k < n; ++k) {
+    const double step = t[k] - t[k - 1];
+    change.min_step_s = std::min(change.min_step_s, step);
+    change.max_step_s = std::max(change.max_step_s, step);
+    // The analysis' own test (UniformStep): against the mean step.
+    if (std::abs(step - mean) > kUniformStepTolerance * mean) ++change.irregular_steps;
+  }
+  change.median_step_s = median;
+  change.rate_hz = 1.0 / mean;
+  const bool asked = options.resample_hz > 0.0;
+  if (change.irregular_steps == 0 && !asked) return logged;
+  const std::string steps = fmt::format("{} samples at steps of {:.4g} / {:.4g} / {:.4g} ms (min / median / max; {} of "
+                                        "{} off the mean by more than {} %)",
+                                        n, 1e3 * change.min_step_s, 1e3 * median, 1e3 * change.max_step_s,
+                                        change.irregular_steps, n - 1, 100 * kUniformStepTolerance);
+  std::string why_not_shifted;
+  if (!asked && options.time_jitter_tolerance_s > 0.0) {
+    // The uniform grid nearest the stamps: t_k ≈ a + b k by least squares (exact sums about the
+    // middle index, so a long log loses no digits).
+    const double k_mid = 0.5 * static_cast<double>(n - 1);
+    double t_mean = 0.0;
+    for (double stamp : t) t_mean += stamp;
+    t_mean /= static_cast<double>(n);
+    double skt = 0.0, skk = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double dk = static_cast<double>(k) - k_mid;
+      skt += dk * (t[k] - t_mean);
+      skk += dk * dk;
+    }
+    const double b = skt / skk;
+    std::vector<double> grid(n);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      grid[k] = t_mean + b * (static_cast<double>(k) - k_mid);
+      worst = std::max(worst, std::abs(grid[k] - t[k]));
+    }
+    if (worst <= options.time_jitter_tolerance_s && b > 0.0) {
+      change.method = "shifted";
+      change.max_shift_s = worst;
+      change.rate_hz = 1.0 / b;
+      note = fmt::format("time base: {}; each stamp shifted onto a uniform {:.6g} Hz grid (by at most {:.3g} ms, "
+                         "within the jitter tolerance of {:.3g} ms); no value was interpolated",
+                         steps, change.rate_hz, 1e3 * worst, 1e3 * options.time_jitter_tolerance_s);
+      return grid;
+    }
+    why_not_shifted = fmt::format("; not shifted: a stamp is {:.3g} ms off the nearest uniform grid, more than the "
+                                  "jitter tolerance of {:.3g} ms",
+                                  1e3 * worst, 1e3 * options.time_jitter_tolerance_s);
+  }
+  const double step = asked ? 1.0 / options.resample_hz : median;
+  // Grid stamps as t0 + k h, not summed, so that no rounding accumulates.
+  const auto count = static_cast<std::size_t>(std::floor((t[n - 1] - t[0]) / step + 1e-9)) + 1;
+  std::vector<double> grid(count);
+  for (std::size_t k = 0; k < count; ++k) grid[k] = t[0] + static_cast<double>(k) * step;
+  const double max_step = options.gap_factor * median;
+  std::size_t j = 0;
+  for (double tau : grid) {
+    while (j + 1 < n && t[j + 1] <= tau) ++j;
+    if (j + 1 < n && t[j] < tau && t[j + 1] - t[j] > max_step) ++change.masked_in_gaps;
+  }
+  change.method = "resampled";
+  change.samples = count;
+  change.rate_hz = 1.0 / step;
+  note = fmt::format("time base: {}; resampled onto a uniform {:.6g} Hz grid ({}; {} samples): angles unwrapped, "
+                     "quaternions slerped, discrete values held; {} grid samples in gaps left masked{}",
+                     steps, change.rate_hz, asked ? "as asked (--resample)" : "the median step", count,
+                     change.masked_in_gaps, why_not_shifted);
+  return grid;
 }
 
 std::string ChannelLabel(const ChannelKey& key) {
@@ -62,28 +185,35 @@ std::string ChannelLabel(const ChannelKey& key) {
   return label;
 }
 
-Assembled AssembleOnMaster(std::vector<Stream>& streams, std::size_t master, double gap_factor,
+Assembled AssembleOnMaster(std::vector<Stream>& streams, std::size_t master, const ImportOptions& options,
                            ImportReport& report) {
   Assembled out;
   Stream& lead = streams[master];
-  out.time.t = lead.t;
-  out.time.stamp_ns = lead.stamp_ns;
+  std::string note;
+  out.time.t = PlanTimeBase(lead.t, options, report.time_base, note);
+  const bool as_logged = note.empty();
+  const bool shifted = report.time_base.method == "shifted";
+  // The original stamps belong to the logged instants only.
+  if (as_logged) out.time.stamp_ns = lead.stamp_ns;
+  if (!as_logged) report.notes.push_back(note);
   for (std::size_t s = 0; s < streams.size(); ++s) {
     Stream& stream = streams[s];
-    const bool same = s == master || stream.t == lead.t;
-    const double max_step = gap_factor * MedianStep(stream.t);
+    // Same stamps as the master: copied as they are onto the master's time base (shifted with it).
+    const bool same = (s == master || stream.t == lead.t) && (as_logged || shifted);
+    const double max_step = options.gap_factor * MedianStep(stream.t);
     for (std::size_t c = 0; c < stream.channels.size(); ++c) {
       Channel& channel = stream.channels[c];
       if (same) {
-        if (s != master) report.resamplings.push_back({ChannelLabel(channel.key), stream.report.path, "exact", 0});
+        if (s != master || shifted) {
+          report.resamplings.push_back({ChannelLabel(channel.key), stream.report.path, shifted ? "shifted" : "exact", 0});
+        }
         out.channels.push_back(std::move(channel));
         continue;
       }
       const Interpolation how = stream.interpolation[c];
       std::size_t masked = 0;
       channel.series = Resample(stream.t, channel.series, out.time.t, how, max_step, masked);
-      report.resamplings.push_back({ChannelLabel(channel.key), stream.report.path,
-                                    how == Interpolation::kHold ? "hold" : "linear", masked});
+      report.resamplings.push_back({ChannelLabel(channel.key), stream.report.path, ToString(how), masked});
       out.channels.push_back(std::move(channel));
     }
     report.files.push_back(std::move(stream.report));

@@ -1,7 +1,10 @@
 #pragma once
 // One master time base per trial. Every other stream is put onto the master's stamps explicitly
-// (linear for continuous values, hold for discrete ones such as contact flags), and each such
-// resampling is recorded in the ImportReport. A target stamp that falls in a gap of the source,
+// (linear for continuous values, unwrapped angles for roll-pitch-yaw, slerp for quaternions, hold
+// for discrete ones such as contact flags), and each such resampling is recorded in the
+// ImportReport. A master whose steps are not uniform is first replaced by a uniform grid (the
+// median step, or ImportOptions::resample_hz), or its stamps shifted onto one when they are within
+// ImportOptions::time_jitter_tolerance_s of it. A target stamp that falls in a gap of the source,
 // or outside its span, stays missing: a gap is never bridged.
 
 #include <cstddef>
@@ -13,10 +16,19 @@
 #include "zmpkit/core/series.h"
 #include "zmpkit/core/trial.h"
 #include "zmpkit/io/import_report.h"
+#include "zmpkit/io/importer.h"
 
 namespace zmpkit::io {
 
-enum class Interpolation { kLinear, kHold };
+enum class Interpolation {
+  kLinear,      ///< straight lines between samples
+  kHold,        ///< the last sample at or before the target (discrete values)
+  kAngle,       ///< each component unwrapped (UnwrapAngles), then linear: never across ±π
+  kQuaternion,  ///< (w, x, y, z) slerped the short way, signs aligned (SlerpWxyz)
+};
+
+/// "linear", "hold", "angle", "slerp", as the report and manifests spell them.
+const char* ToString(Interpolation how);
 
 /// The channels read from one file, on that file's own stamps.
 struct Stream {
@@ -32,7 +44,8 @@ struct Stream {
   }
 };
 
-/// The default for a role: hold for flags (planned contacts), linear for the rest.
+/// The default for a role: hold for flags (planned contacts), angles for base_rpy, slerp for
+/// base_quaternion, linear for the rest (joint angles are logged continuous, not wrapped).
 Interpolation DefaultInterpolation(Role role);
 
 /// `src` (on stamps `t_src`) sampled at `t_dst`. Steps of the source longer than `max_step` are
@@ -47,8 +60,15 @@ struct Assembled {
   TimeBase time;
   std::vector<Channel> channels;
 };
-Assembled AssembleOnMaster(std::vector<Stream>& streams, std::size_t master, double gap_factor,
+/// options.gap_factor, resample_hz and time_jitter_tolerance_s shape the time base; what was done
+/// to it goes to report.time_base and a line in report.notes.
+Assembled AssembleOnMaster(std::vector<Stream>& streams, std::size_t master, const ImportOptions& options,
                            ImportReport& report);
+
+/// The time base a trial gets from its master's stamps `t` (see AssembleOnMaster), and what was
+/// done in `change` (`note` says it in words; empty when the stamps stay as logged).
+std::vector<double> PlanTimeBase(std::span<const double> t, const ImportOptions& options, TimeBaseChange& change,
+                                 std::string& note);
 
 /// Median step of strictly increasing stamps (0 with fewer than two).
 double MedianStep(std::span<const double> t);

@@ -79,13 +79,13 @@ const std::vector<std::string> kXyz{"x", "y", "z"};
 const std::vector<std::string> kRpy{"roll", "pitch", "yaw"};
 
 ChannelColumns Columns(Role role, std::string qualifier, std::string frame, std::vector<std::string> components,
-                       std::size_t first_column, Interpolation how = Interpolation::kLinear) {
+                       std::size_t first_column, std::optional<Interpolation> how = {}) {
   ChannelColumns c;
   c.key = {role, std::move(qualifier)};
   c.frame = std::move(frame);
   for (std::size_t i = 0; i < components.size(); ++i) c.columns.push_back(first_column + i);
   c.components = std::move(components);
-  c.how = how;
+  c.how = how.value_or(DefaultInterpolation(role));  // base_rpy: as angles
   return c;
 }
 
@@ -206,7 +206,7 @@ class HrpsysDataLoggerImporter final : public Importer {
     }
     report.notes.push_back(fmt::format("time base: {} ({} rows); other ports aligned by their stamps",
                                        streams[*master].report.path, streams[*master].t.size()));
-    Assembled assembled = AssembleOnMaster(streams, *master, options.gap_factor, report);
+    Assembled assembled = AssembleOnMaster(streams, *master, options, report);
     ConvertBaseMatrix(assembled);
     ConvertZmps(assembled, report);
     return FinishTrial(ports.front().path.filename().string().substr(0, ports.front().path.filename().string().rfind('.')),

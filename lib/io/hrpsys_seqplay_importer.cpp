@@ -50,13 +50,13 @@ std::optional<std::filesystem::path> FindBase(const std::filesystem::path& path)
 }
 
 ChannelColumns Columns(Role role, std::string qualifier, std::string frame, std::vector<std::string> components,
-                       std::size_t first_column, Interpolation how = Interpolation::kLinear) {
+                       std::size_t first_column, std::optional<Interpolation> how = {}) {
   ChannelColumns c;
   c.key = {role, std::move(qualifier)};
   c.frame = std::move(frame);
   for (std::size_t i = 0; i < components.size(); ++i) c.columns.push_back(first_column + i);
   c.components = std::move(components);
-  c.how = how;
+  c.how = how.value_or(DefaultInterpolation(role));  // base_rpy: as angles
   return c;
 }
 
@@ -171,7 +171,7 @@ class HrpsysSeqplayImporter final : public Importer {
       return std::nullopt;
     }
     (void)zmp_stream;
-    Assembled assembled = AssembleOnMaster(streams, master, options.gap_factor, report);
+    Assembled assembled = AssembleOnMaster(streams, master, options, report);
     ConvertWaistMatrix(assembled, report);
     if (waist_stream >= 0 || zmp_stream >= 0) ConvertZmp(assembled, report);
     return FinishTrial(base->filename().string(), std::move(assembled), std::move(model), options.settings.value_or(TrialSettings{}),

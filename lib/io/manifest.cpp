@@ -127,7 +127,9 @@ class Reader {
       const std::string how = String(node["interpolation"], "interpolation");
       if (how == "linear") channel.how = Interpolation::kLinear;
       else if (how == "hold") channel.how = Interpolation::kHold;
-      else Error(node["interpolation"], fmt::format("interpolation \"{}\", expected linear or hold", how));
+      else if (how == "angle") channel.how = Interpolation::kAngle;
+      else if (how == "slerp") channel.how = Interpolation::kQuaternion;
+      else Error(node["interpolation"], fmt::format("interpolation \"{}\", expected linear, hold, angle or slerp", how));
     }
     const YAML::Node columns = node["columns"];
     if (!columns || !columns.IsSequence() || columns.size() == 0) {
@@ -235,6 +237,16 @@ std::optional<Manifest> ReadManifest(const std::filesystem::path& path, Diagnost
       if (s["zmp_plane_height"]) manifest.settings.zmp_plane_height = reader.Number(s["zmp_plane_height"], "zmp_plane_height");
       if (s["fixed_base"]) manifest.settings.fixed_base = reader.Bool(s["fixed_base"], "fixed_base");
       if (s["gap_factor"]) manifest.gap_factor = reader.Number(s["gap_factor"], "gap_factor");
+      if (s["resample_hz"]) {
+        manifest.resample_hz = reader.Number(s["resample_hz"], "resample_hz");
+        if (!(*manifest.resample_hz > 0.0)) reader.Error(s["resample_hz"], "resample_hz, expected a positive rate [Hz]");
+      }
+      if (s["time_jitter_tolerance"]) {
+        manifest.time_jitter_tolerance_s = reader.Number(s["time_jitter_tolerance"], "time_jitter_tolerance");
+        if (!(*manifest.time_jitter_tolerance_s >= 0.0)) {
+          reader.Error(s["time_jitter_tolerance"], "time_jitter_tolerance, expected zero or a positive time [s]");
+        }
+      }
     }
     if (const YAML::Node ports = root["ports"]) {
       for (const auto& entry : ports) manifest.ports[entry.first.Scalar()] = reader.String(entry.second, "ports");

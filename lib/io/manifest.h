@@ -68,6 +68,8 @@ struct Manifest {
   std::filesystem::path robot;
   TrialSettings settings;
   std::optional<double> gap_factor;
+  std::optional<double> resample_hz;              ///< settings.resample_hz (ImportOptions::resample_hz)
+  std::optional<double> time_jitter_tolerance_s;  ///< settings.time_jitter_tolerance [s]
   std::map<std::string, std::string> ports;
   std::vector<ManifestPose> sensors;
   std::vector<ManifestPose> soles;

@@ -59,6 +59,11 @@ class ManifestImporter final : public Importer {
     ImportOptions resolved = options;
     resolved.format.clear();
     if (manifest->gap_factor) resolved.gap_factor = *manifest->gap_factor;
+    // The command line's time-base options win over the manifest's.
+    if (manifest->resample_hz && !(options.resample_hz > 0.0)) resolved.resample_hz = *manifest->resample_hz;
+    if (manifest->time_jitter_tolerance_s && !(options.time_jitter_tolerance_s > 0.0)) {
+      resolved.time_jitter_tolerance_s = *manifest->time_jitter_tolerance_s;
+    }
     resolved.settings = manifest->settings;
     for (const auto& [port, role] : manifest->ports) resolved.port_roles.emplace(port, role);
     const std::filesystem::path model_path = !options.model.empty() ? options.model : manifest->robot;
@@ -190,7 +195,7 @@ class ManifestImporter final : public Importer {
       streams.push_back(std::move(*stream));
     }
     if (!ok) return std::nullopt;
-    Assembled assembled = AssembleOnMaster(streams, master, options.gap_factor, report);
+    Assembled assembled = AssembleOnMaster(streams, master, options, report);
     bool model_failed = false;
     std::shared_ptr<const RobotModel> model = ResolveModel(options, sink, model_failed);
     if (model_failed) return std::nullopt;

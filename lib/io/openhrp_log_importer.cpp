@@ -162,7 +162,7 @@ class OpenHrpLogImporter final : public Importer {
     if (!stream) return std::nullopt;
     std::vector<Stream> streams;
     streams.push_back(std::move(*stream));
-    Assembled assembled = AssembleOnMaster(streams, 0, options.gap_factor, report);
+    Assembled assembled = AssembleOnMaster(streams, 0, options, report);
     ZmpToWorld(assembled, report);
     return FinishTrial(path.stem().string(), std::move(assembled), std::move(model), options.settings.value_or(TrialSettings{}),
                        std::move(report), path.string(), sink);
@@ -244,7 +244,7 @@ class GrxuiCsvImporter final : public Importer {
     if (!stream) return std::nullopt;
     std::vector<Stream> streams;
     streams.push_back(std::move(*stream));
-    Assembled assembled = AssembleOnMaster(streams, 0, options.gap_factor, report);
+    Assembled assembled = AssembleOnMaster(streams, 0, options, report);
     // The root's rotation is axis-angle (x, y, z, angle): one conversion to roll-pitch-yaw.
     for (Channel& channel : assembled.channels) {
       if (channel.key.qualifier != "base_axis_angle" || channel.series.components() != 4) continue;

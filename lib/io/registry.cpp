@@ -110,6 +110,12 @@ std::optional<ImportedTrial> ImportTrial(const std::filesystem::path& path, cons
   if (imported) {
     imported->report.trial_path = path.string();
     imported->report.format = std::string(importer->name());
+    // A time base that was shifted or resampled is a repair the user must see on every verb.
+    if (imported->report.time_base.method != "as logged") {
+      for (const std::string& note : imported->report.notes) {
+        if (note.starts_with("time base:")) sink.Note(path.string(), 0, 0, note);
+      }
+    }
   }
   return imported;
 }

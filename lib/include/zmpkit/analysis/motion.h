@@ -81,7 +81,7 @@ struct TrialMotion {
 std::vector<FootGeometry> FindFeet(const Trial& trial, const RobotModel& model);
 
 /// The sample step of a trial's time base, or an error when it is not uniform within 1 %
-/// (the filters and derivatives assume one step; resample on import).
+/// (kUniformStepTolerance: the filters and derivatives assume one step; importers resample).
 std::optional<double> UniformStep(const TimeBase& time, DiagnosticSink& sink, const std::string& path);
 
 /// For each model coordinate (q order), the component of the trial's joint-position channel that

@@ -20,6 +20,8 @@
 /// Quaternions are `quat_WB`: `q` always means joint positions.
 /// Poses compose as `X_AC = X_AB * X_BC`.
 
+#include <span>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -64,6 +66,16 @@ Eigen::Vector3d RotationToRpy(const Eigen::Matrix3d& R);
 
 /// Rotation from a unit quaternion given as (w, x, y, z), the order MuJoCo uses.
 Eigen::Matrix3d QuaternionWxyzToRotation(double w, double x, double y, double z);
+
+/// Adds or removes whole turns so that consecutive finite angles differ by at most π (NaN entries
+/// are skipped and stay NaN). Roll, pitch and yaw logged in [-π, π] jump by 2π where they wrap; every
+/// interpolation and derivative of such a series goes through this first.
+void UnwrapAngles(std::span<double> angle);
+
+/// The unit quaternion (w, x, y, z) a fraction `alpha` of the way from q0 to q1 along the shorter
+/// arc (q1's sign is flipped first when q0 · q1 < 0: q and -q are one rotation). Both are normalized
+/// first; NaN in, NaN out.
+Eigen::Vector4d SlerpWxyz(const Eigen::Vector4d& q0, const Eigen::Vector4d& q1, double alpha);
 
 /// Skew-symmetric matrix [v]x such that [v]x * u = v x u.
 Eigen::Matrix3d Skew(const Eigen::Vector3d& v);

@@ -58,6 +58,10 @@ class Series {
   std::vector<std::uint8_t> valid_;  // sample-major, like values_
 };
 
+/// A time base is uniform when every step is within this fraction of the mean step: what the
+/// analysis' filters assume, and what importers test before they resample an irregular log.
+inline constexpr double kUniformStepTolerance = 0.01;
+
 /// The time base of a trial: `t` [s] strictly increasing, with the original stamps kept for
 /// exact alignment (integer nanoseconds where the source had integer stamps, else empty).
 struct TimeBase {

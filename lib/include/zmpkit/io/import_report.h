@@ -45,6 +45,19 @@ struct Resampling {
   std::size_t masked{0};   ///< target samples left masked: outside the source span or in a gap
 };
 
+/// What was done to the master time base: nothing (a uniform log), its stamps shifted onto a
+/// uniform grid (jitter within the tolerance), or every channel resampled onto a uniform grid.
+struct TimeBaseChange {
+  std::string method{"as logged"};  ///< "as logged", "shifted", "resampled"
+  std::size_t samples_logged{0};
+  std::size_t samples{0};           ///< on the trial's time base
+  double min_step_s{0.0}, median_step_s{0.0}, max_step_s{0.0};  ///< of the logged stamps
+  std::size_t irregular_steps{0};   ///< logged steps off their mean by more than kUniformStepTolerance
+  double rate_hz{0.0};              ///< of the trial's time base
+  double max_shift_s{0.0};          ///< "shifted": the largest move of a stamp
+  std::size_t masked_in_gaps{0};    ///< "resampled": grid samples inside a gap of the master, masked
+};
+
 /// Everything an import did.
 struct ImportReport {
   std::string trial_path;
@@ -52,6 +65,7 @@ struct ImportReport {
   std::vector<FileReport> files;
   std::vector<Resampling> resamplings;
   std::vector<std::string> unknown;  ///< inputs found but not mapped to a role (hrpsys ports, ...)
+  TimeBaseChange time_base;
   std::vector<std::string> notes;    ///< conversions applied ("zmp: base frame -> world", ...)
 };
 

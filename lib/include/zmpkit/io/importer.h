@@ -29,6 +29,14 @@ struct ImportOptions {
   std::map<std::string, std::string> port_roles;
   /// Consecutive stamps further apart than gap_factor x the median step are a gap.
   double gap_factor{1.5};
+  /// The trial's time base. One whose steps are not uniform (each within kUniformStepTolerance of
+  /// the mean) is resampled onto a uniform grid at its median step, each channel by its kind
+  /// (angles unwrapped, quaternions slerped, flags held), gaps left masked; > 0: every trial is
+  /// resampled onto this rate [Hz].
+  double resample_hz{0.0};
+  /// > 0: an irregular time base whose stamps all lie within this of a uniform grid (fitted by least
+  /// squares) is shifted onto that grid instead of resampled [s]; otherwise it is resampled.
+  double time_jitter_tolerance_s{0.0};
   /// A model already loaded (a manifest's, with its sensor and sole overrides): used instead of
   /// loading `model`.
   std::shared_ptr<const RobotModel> loaded_model;
