@@ -10,6 +10,13 @@ namespace zmpkit::cli {
 AnalysisOptions AnalysisCommandLine::Resolved() const {
   AnalysisOptions resolved = options;
   resolved.derivatives.lowpass.enabled = !no_lowpass;
+  // A cut-off given on the command line is taken as given; the default scales with the rate.
+  resolved.derivatives.lowpass_scales_with_rate = !lowpass_given;
+  if (base_lowpass_hz > 0.0) {
+    resolved.derivatives.base_lowpass = ButterworthOptions{true, base_lowpass_hz, resolved.derivatives.lowpass.order};
+  } else if (no_base_lowpass) {
+    resolved.derivatives.base_lowpass = ButterworthOptions{false, resolved.derivatives.lowpass.cutoff_hz, 2};
+  }
   resolved.derivatives.savitzky_golay.enabled = !no_savitzky_golay;
   resolved.compensate_mass_below_sensor = !no_mass_compensation;
   if (wrench_lowpass_hz > 0.0) {
@@ -25,8 +32,13 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisCommandLine& c) {
   cmd->add_option("--format", c.format, "Force an importer");
   cmd->add_option("--model", c.model, "A robot model, overriding the trial's");
   AddTimeBaseOptions(cmd, c.time_base);
-  cmd->add_option("--lowpass-hz", o.derivatives.lowpass.cutoff_hz, "Motion smoothing: Butterworth cut-off [Hz]")
-      ->capture_default_str();
+  cmd->add_option("--lowpass-hz", o.derivatives.lowpass.cutoff_hz,
+                  "Motion smoothing: Butterworth cut-off [Hz] (default: 25 Hz, at most half of Nyquist)")
+      ->capture_default_str()
+      ->each([&c](const std::string&) { c.lowpass_given = true; });
+  cmd->add_option("--base-lowpass-hz", c.base_lowpass_hz,
+                  "The base pose's own smoothing: Butterworth cut-off [Hz] (default: the motion's)");
+  cmd->add_flag("--no-base-lowpass", c.no_base_lowpass, "No smoothing of the base pose before its rates");
   cmd->add_option("--lowpass-order", o.derivatives.lowpass.order, "Motion smoothing: Butterworth order (run twice)")
       ->capture_default_str();
   cmd->add_flag("--no-lowpass", c.no_lowpass, "No motion smoothing before differentiation");

@@ -17,6 +17,9 @@ struct AnalysisCommandLine {
   std::string path, format, model;
   bool no_savitzky_golay{false}, no_lowpass{false}, no_mass_compensation{false};
   double wrench_lowpass_hz{0.0};
+  bool lowpass_given{false};
+  double base_lowpass_hz{0.0};
+  bool no_base_lowpass{false};
   TimeBaseCommandLine time_base;
   AnalysisOptions options;
 

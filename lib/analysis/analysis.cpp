@@ -93,6 +93,15 @@ std::string CheckAnalysisOptions(const AnalysisOptions& options, double dt) {
   if (!(options.max_lag_s >= 0.0 && std::isfinite(options.max_lag_s))) {
     return fmt::format("a lag range of {} s is not zero or positive", options.max_lag_s);
   }
+  if (!(options.max_com_acceleration_g > 0.0 && std::isfinite(options.max_com_acceleration_g))) {
+    return fmt::format("a largest CoM acceleration of {} g is not positive", options.max_com_acceleration_g);
+  }
+  if (!(options.max_reference_outside_share >= 0.0 && options.max_reference_outside_share <= 1.0)) {
+    return fmt::format("a share of {} of the stance time is not in [0, 1]", options.max_reference_outside_share);
+  }
+  if (!(options.max_sole_plane_distance_m >= 0.0 && std::isfinite(options.max_sole_plane_distance_m))) {
+    return fmt::format("a sole-to-plane distance of {} m is not zero or positive", options.max_sole_plane_distance_m);
+  }
   if (!(options.max_logged_link_rms_m >= 0.0 && std::isfinite(options.max_logged_link_rms_m))) {
     return fmt::format("a logged link tolerance of {} m is not zero or positive", options.max_logged_link_rms_m);
   }
@@ -152,15 +161,27 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
   ZmpAnalysis a;
   a.trial_name = trial.name();
   a.options = options;
+  // The settings as they apply at this rate (a default cut-off held under Nyquist), said in notes.
+  a.options.derivatives = ScaledToRate(options.derivatives, *dt, &a.setting_notes);
+  for (const std::string& note : a.setting_notes) sink.Note(path, 0, 0, note);
   a.t = trial.time().t;
   a.dt = *dt;
   a.gravity = trial.settings().gravity;
   a.plane_z = std::isnan(options.plane_z_m) ? trial.settings().zmp_plane_height : options.plane_z_m;
   const std::size_t n = trial.size();
 
-  const Differentiator differentiator(options.derivatives, a.dt);
+  const Differentiator differentiator(a.options.derivatives, a.dt);
   a.savitzky_golay_window_samples = differentiator.window_samples();
-  std::optional<TrialMotion> motion = ComputeTrialMotion(trial, differentiator, sink, path);
+  // The base pose's rates with their own smoothing, when it has one.
+  std::optional<Differentiator> base_differentiator;
+  if (a.options.derivatives.base_lowpass) {
+    DerivativeOptions base_options = a.options.derivatives;
+    base_options.lowpass = *a.options.derivatives.base_lowpass;
+    base_options.base_lowpass.reset();
+    base_differentiator.emplace(base_options, a.dt);
+  }
+  std::optional<TrialMotion> motion = ComputeTrialMotion(
+      trial, differentiator, sink, path, base_differentiator ? &*base_differentiator : nullptr);
   if (!motion) return std::nullopt;
   a.motion = std::move(*motion);
   if (a.motion.invalid_samples > 0) {

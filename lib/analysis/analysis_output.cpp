@@ -53,6 +53,8 @@ json SettingsJson(const ZmpAnalysis& a) {
         {"off_means", "central finite differences"}}},
       {"raw_series", "finite differences of the unsmoothed motion"},
       {"wrench_lowpass", FilterJson(o.wrench_lowpass)},
+      {"base_lowpass", o.derivatives.base_lowpass ? FilterJson(*o.derivatives.base_lowpass) : json("as motion_lowpass")},
+      {"rate_notes", a.setting_notes},
       {"contact",
        {{"method", "Schmitt trigger on the vertical force in world"},
         {"on_threshold_N", o.contact.on_threshold_N},

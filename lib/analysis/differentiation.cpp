@@ -9,11 +9,44 @@
 
 namespace zmpkit {
 
-std::string CheckDerivativeOptions(const DerivativeOptions& options, double dt) {
+DerivativeOptions ScaledToRate(const DerivativeOptions& options, double dt, std::vector<std::string>* notes) {
+  DerivativeOptions scaled = options;
+  if (!(dt > 0.0) || !std::isfinite(dt)) return scaled;
+  const double nyquist = 0.5 / dt;
+  const double cap = kDefaultCutoffShareOfNyquist * nyquist;
+  if (options.lowpass.enabled && options.lowpass_scales_with_rate && options.lowpass.cutoff_hz > cap) {
+    scaled.lowpass.cutoff_hz = cap;
+    if (notes) {
+      notes->push_back(fmt::format("motion low-pass: the default cut-off {:g} Hz is above {:g} × Nyquist at {:g} Hz; "
+                                   "{:g} Hz used (--lowpass-hz sets it)",
+                                   options.lowpass.cutoff_hz, kDefaultCutoffShareOfNyquist, 1.0 / dt, cap));
+    }
+  }
+  if (options.savitzky_golay.enabled && CheckSavitzkyGolay(options.savitzky_golay, dt, 2).empty()) {
+    const int samples = SavitzkyGolayWindowSamples(options.savitzky_golay, dt);
+    const double window_s = samples * dt;
+    // The window is kept as given (window_samples goes to the outputs beside it); a window the rate
+    // stretches by more than the rounding to an odd count is said.
+    if (std::abs(window_s - options.savitzky_golay.window_s) > dt + 1e-12 && notes) {
+      notes->push_back(fmt::format("Savitzky-Golay: a {:g} s window is {} samples at {:g} Hz (at least {} for order "
+                                   "{}), so {:g} s (--sg-window sets it)",
+                                   options.savitzky_golay.window_s, samples, 1.0 / dt, samples,
+                                   options.savitzky_golay.order, window_s));
+    }
+  }
+  return scaled;
+}
+
+std::string CheckDerivativeOptions(const DerivativeOptions& unscaled, double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) return fmt::format("the sample step {} s is not a positive number", dt);
+  const DerivativeOptions options = ScaledToRate(unscaled, dt, nullptr);
   if (options.lowpass.enabled) {
     std::string lowpass_problem = CheckButterworth(options.lowpass, 1.0 / dt);
     if (!lowpass_problem.empty()) return lowpass_problem;
+  }
+  if (options.base_lowpass && options.base_lowpass->enabled) {
+    std::string base_problem = CheckButterworth(*options.base_lowpass, 1.0 / dt);
+    if (!base_problem.empty()) return "base smoothing: " + base_problem;
   }
   // Accelerations need a polynomial of at least order 2.
   std::string problem = CheckSavitzkyGolay(options.savitzky_golay, dt, 2);
@@ -21,8 +54,9 @@ std::string CheckDerivativeOptions(const DerivativeOptions& options, double dt) 
   return {};
 }
 
-Differentiator::Differentiator(const DerivativeOptions& options, double dt) : dt_(dt) {
-  ZMPKIT_DEMAND_MSG(CheckDerivativeOptions(options, dt).empty(), "derivative options were not checked");
+Differentiator::Differentiator(const DerivativeOptions& unscaled, double dt) : dt_(dt) {
+  ZMPKIT_DEMAND_MSG(CheckDerivativeOptions(unscaled, dt).empty(), "derivative options were not checked");
+  const DerivativeOptions options = ScaledToRate(unscaled, dt, nullptr);
   if (options.lowpass.enabled) {
     lowpass_ = DesignButterworthLowPass(options.lowpass.order, options.lowpass.cutoff_hz, 1.0 / dt);
   }

@@ -283,7 +283,9 @@ std::optional<double> UniformStep(const TimeBase& time, DiagnosticSink& sink, co
 }
 
 std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differentiator& differentiator,
-                                              DiagnosticSink& sink, const std::string& path) {
+                                              DiagnosticSink& sink, const std::string& path,
+                                              const Differentiator* base_differentiator) {
+  const Differentiator& base_rates = base_differentiator != nullptr ? *base_differentiator : differentiator;
   if (!trial.model()) {
     sink.Error(path, 0, 0, "the trial names no robot model; the reference ZMP and the feet's poses need one "
                            "(give it with --model)");
@@ -338,10 +340,10 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   SeriesRows rpy_dot, rpy_dot_raw, p_dot;
   if (!base->fixed) {
     for (SeriesRows* rows : {&rpy_dot, &rpy_dot_raw, &p_dot}) rows->resize(3, N);
-    differentiator.DerivativeRows(RowsToRead(base->rpy), 1, RowsToWrite(rpy_dot));
-    differentiator.DerivativeRows(RowsToRead(base->p), 1, RowsToWrite(p_dot));
+    base_rates.DerivativeRows(RowsToRead(base->rpy), 1, RowsToWrite(rpy_dot));
+    base_rates.DerivativeRows(RowsToRead(base->p), 1, RowsToWrite(p_dot));
     for (int i = 0; i < 3; ++i) {
-      differentiator.RawDerivative({base->rpy.row(i).data(), n}, 1, {rpy_dot_raw.row(i).data(), n});
+      base_rates.RawDerivative({base->rpy.row(i).data(), n}, 1, {rpy_dot_raw.row(i).data(), n});
     }
   }
 

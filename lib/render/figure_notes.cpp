@@ -41,7 +41,11 @@ std::string SmoothingNote(const ZmpAnalysis& a) {
           ? fmt::format("Savitzky-Golay order {}, {:g} s ({} samples)", d.savitzky_golay.order,
                         d.savitzky_golay.window_s, a.savitzky_golay_window_samples)
           : std::string("central finite differences");
-  return fmt::format("motion: {}; {}", smoothing, derivative);
+  // The base's own smoothing only when it has one: the notes of other trials stay as they were.
+  const std::string base = d.base_lowpass ? "; base: " + (d.base_lowpass->enabled ? Butterworth(*d.base_lowpass)
+                                                                                   : std::string("no low-pass"))
+                                          : std::string();
+  return fmt::format("motion: {}; {}{}", smoothing, derivative, base);
 }
 
 std::string RawNote() { return "raw: central finite differences of the logged motion, unsmoothed"; }

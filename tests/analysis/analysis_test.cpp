@@ -329,3 +329,178 @@ TEST(AnalysisTest, LoggedLinkPositionsAreCheckedAndTheUnloggedMassiveLinksNamed)
 
 }  // namespace
 }  // namespace zmpkit
+
+namespace zmpkit {
+namespace {
+
+// A copy of a trial with one channel's values replaced.
+Trial WithValues(const Trial& trial, Role role, std::string_view qualifier, const Eigen::MatrixXd& values) {
+  TrialBuilder builder(trial.name());
+  builder.SetTime(trial.time()).SetSettings(trial.settings()).SetModel(trial.model());
+  for (const Channel& c : trial.channels()) {
+    if (c.key.role == role && c.key.qualifier == qualifier) {
+      builder.AddChannel(MakeChannel(role, c.key.qualifier, c.series.component_names(), values));
+    } else {
+      builder.AddChannel(c);
+    }
+  }
+  CollectingSink sink;
+  return std::move(*builder.Build(sink));
+}
+
+const SanityCheck& Check(const ZmpAnalysis& a, const std::string& name) {
+  for (const SanityCheck& check : a.sanity) {
+    if (check.name == name) return check;
+  }
+  throw std::runtime_error("no sanity check " + name);
+}
+
+ZmpAnalysis AnalyzeOrFail(const Trial& trial, const AnalysisOptions& options = {}) {
+  CollectingSink sink;
+  std::optional<ZmpAnalysis> a = Analyze(trial, options, sink, "standing");
+  if (!a) throw std::runtime_error("the analysis failed");
+  return std::move(*a);
+}
+
+// The standing robot passes every check (AStandingRobotHasEveryZmpAtItsCoMProjection); each case
+// below breaks one thing and the check made for it fires.
+TEST(SanityChecks, ABasePoseThatJumpsFires) {
+  const StandingTrial standing = MakeStandingTrial(300, 0.01);
+  EXPECT_TRUE(Check(AnalyzeOrFail(standing.trial), "base_pose_jump").passed);
+  Eigen::MatrixXd p = standing.trial.Find(Role::kBasePosition)->series.values();
+  p.rightCols(150).row(0).array() += 0.05;  // 5 cm in one sample: an estimator's reset
+  const ZmpAnalysis a = AnalyzeOrFail(WithValues(standing.trial, Role::kBasePosition, "", p));
+  const SanityCheck& jump = Check(a, "base_pose_jump");
+  EXPECT_FALSE(jump.passed);
+  EXPECT_GT(jump.value, 10.0) << jump.detail;  // [g]
+}
+
+TEST(SanityChecks, AReferenceZmpOutsideTheSupportForMuchOfTheStanceFires) {
+  const StandingTrial standing = MakeStandingTrial(300, 0.01);
+  const SanityCheck& pass = Check(AnalyzeOrFail(standing.trial), "reference_zmp_in_support");
+  EXPECT_TRUE(pass.passed);
+  EXPECT_EQ(pass.value, 0.0);
+  // The base swaying 2 cm at 3 Hz: the CoM's acceleration (0.7 g, no jump) swings the reference ZMP
+  // by z ẍ / g, some 0.3 m, off the soles.
+  Eigen::MatrixXd p = standing.trial.Find(Role::kBasePosition)->series.values();
+  for (Eigen::Index k = 0; k < p.cols(); ++k) p(0, k) += 0.02 * std::sin(2 * M_PI * 3.0 * 0.01 * static_cast<double>(k));
+  const ZmpAnalysis a = AnalyzeOrFail(WithValues(standing.trial, Role::kBasePosition, "", p));
+  EXPECT_TRUE(Check(a, "base_pose_jump").passed) << Check(a, "base_pose_jump").detail;
+  const SanityCheck& outside = Check(a, "reference_zmp_in_support");
+  EXPECT_FALSE(outside.passed);
+  EXPECT_GT(outside.value, 0.3) << outside.detail;
+}
+
+TEST(SanityChecks, SolesFarFromTheZmpPlaneFire) {
+  const StandingTrial standing = MakeStandingTrial(100, 0.01);
+  const SanityCheck& pass = Check(AnalyzeOrFail(standing.trial), "sole_on_plane:lfsensor");
+  EXPECT_TRUE(pass.passed);
+  EXPECT_LT(pass.value, 1e-9);
+  AnalysisOptions options;
+  options.plane_z_m = 0.1;
+  const SanityCheck& fire = Check(AnalyzeOrFail(standing.trial, options), "sole_on_plane:lfsensor");
+  EXPECT_FALSE(fire.passed);
+  EXPECT_NEAR(fire.value, 0.1, 1e-9);
+}
+
+TEST(SanityChecks, StanceForceSignCountsLoadedSamplesOnly) {
+  const StandingTrial standing = MakeStandingTrial(200, 0.01);
+  const Eigen::MatrixXd F = standing.trial.Find(Role::kFootForce, "lfsensor")->series.values();
+  // Half the time in the air with a bias of -40 N (below -30 N, the on threshold): a healthy foot.
+  // Counting every sample, half of them would read "upside down".
+  Eigen::MatrixXd biased = F;
+  biased.rightCols(100).setZero();
+  biased.rightCols(100).row(2).setConstant(-40.0);
+  const ZmpAnalysis healthy = AnalyzeOrFail(WithValues(standing.trial, Role::kFootForce, "lfsensor", biased));
+  const SanityCheck& pass = Check(healthy, "stance_force_sign:lfsensor");
+  EXPECT_TRUE(pass.passed) << pass.detail;
+  EXPECT_EQ(pass.value, 0.0);
+  // A sensor upside down: every loaded sample negative.
+  const ZmpAnalysis flipped = AnalyzeOrFail(WithValues(standing.trial, Role::kFootForce, "lfsensor", -F));
+  const SanityCheck& fire = Check(flipped, "stance_force_sign:lfsensor");
+  EXPECT_FALSE(fire.passed);
+  EXPECT_EQ(fire.value, 1.0);
+}
+
+TEST(SanityChecks, ForceBalanceOverContactAndOverAllSamples) {
+  const StandingTrial standing = MakeStandingTrial(200, 0.01);
+  const ZmpAnalysis good = AnalyzeOrFail(standing.trial);
+  EXPECT_NEAR(Check(good, "vertical_force_balance_all").value, 1.0, 1e-9);
+  EXPECT_TRUE(Check(good, "vertical_force_balance_all").passed);
+  // The right foot carries the whole weight; the left reads +25 N, under the contact threshold: in
+  // contact the balance is right, over all samples the left foot's 25 N show.
+  const RobotModel& model = *standing.trial.model();
+  const double M = model.TotalMass();
+  const double plate = model.links[static_cast<std::size_t>(model.FindSensor("rfsensor")->link)].mass;
+  Eigen::MatrixXd left = Eigen::MatrixXd::Zero(3, 200), right = Eigen::MatrixXd::Zero(3, 200);
+  left.row(2).setConstant(25.0);
+  right.row(2).setConstant((M - plate) * kG);
+  Trial one_foot = WithValues(standing.trial, Role::kFootForce, "lfsensor", left);
+  one_foot = WithValues(one_foot, Role::kFootForce, "rfsensor", right);
+  const ZmpAnalysis a = AnalyzeOrFail(one_foot);
+  const SanityCheck& contact = Check(a, "vertical_force_balance");
+  const SanityCheck& all = Check(a, "vertical_force_balance_all");
+  EXPECT_NEAR(contact.value, 1.0, 1e-6) << contact.detail;
+  EXPECT_TRUE(contact.passed);
+  // The left plate's weight is added back too (compensation), so the left reads 25 N + its plate.
+  const double left_plate = model.links[static_cast<std::size_t>(model.FindSensor("lfsensor")->link)].mass;
+  EXPECT_NEAR(all.value, 1.0 + (25.0 + left_plate * kG) / (M * kG), 1e-6) << all.detail;
+  EXPECT_FALSE(all.passed);
+}
+
+}  // namespace
+}  // namespace zmpkit
+
+namespace zmpkit {
+namespace {
+
+// Defaults that scale with the rate: a 50 Hz log analyses with no options, at a cut-off of half
+// Nyquist, and says so; 100 Hz keeps 25 Hz; a cut-off given explicitly is taken as given.
+TEST(RateScaledDefaults, A50HzLogWorksWithoutOptionsAndSaysWhatChanged) {
+  const StandingTrial at50 = MakeStandingTrial(150, 0.02);
+  CollectingSink sink;
+  std::optional<ZmpAnalysis> a = Analyze(at50.trial, AnalysisOptions{}, sink, "standing50");
+  ASSERT_TRUE(a.has_value());
+  EXPECT_DOUBLE_EQ(a->options.derivatives.lowpass.cutoff_hz, 12.5);
+  EXPECT_EQ(a->savitzky_golay_window_samples, 5);
+  ASSERT_EQ(a->setting_notes.size(), 2u);
+  EXPECT_NE(a->setting_notes[0].find("12.5 Hz used"), std::string::npos) << a->setting_notes[0];
+  EXPECT_NE(a->setting_notes[1].find("5 samples"), std::string::npos) << a->setting_notes[1];
+  EXPECT_GE(sink.diagnostics().size(), 2u);
+  for (const SanityCheck& check : a->sanity) EXPECT_TRUE(check.passed) << check.name;
+
+  const StandingTrial at100 = MakeStandingTrial(150, 0.01);
+  CollectingSink sink100;
+  std::optional<ZmpAnalysis> b = Analyze(at100.trial, AnalysisOptions{}, sink100, "standing100");
+  ASSERT_TRUE(b.has_value());
+  EXPECT_DOUBLE_EQ(b->options.derivatives.lowpass.cutoff_hz, 25.0);
+
+  AnalysisOptions explicit_cutoff;
+  explicit_cutoff.derivatives.lowpass_scales_with_rate = false;  // --lowpass-hz 25
+  EXPECT_NE(CheckAnalysisOptions(explicit_cutoff, 0.02), "");
+  EXPECT_EQ(CheckAnalysisOptions(explicit_cutoff, 0.01), "");
+}
+
+TEST(RateScaledDefaults, TheBaseHasItsOwnSmoothing) {
+  const StandingTrial standing = MakeStandingTrial(300, 0.01);
+  Eigen::MatrixXd rpy = standing.trial.Find(Role::kBaseRpy)->series.values();
+  for (Eigen::Index k = 0; k < rpy.cols(); ++k) rpy(2, k) += 0.05 * std::sin(2 * M_PI * 4.0 * 0.01 * static_cast<double>(k));
+  const Trial swaying = WithValues(standing.trial, Role::kBaseRpy, "", rpy);
+  AnalysisOptions options;
+  const ZmpAnalysis same = AnalyzeOrFail(swaying, options);
+  options.derivatives.base_lowpass = ButterworthOptions{true, 1.0, 2};
+  const ZmpAnalysis smooth = AnalyzeOrFail(swaying, options);
+  // The joints do not move, so only the base's smoothing acts on the links' spin: a 1 Hz low-pass
+  // takes most of the 4 Hz yaw sway's rate away (the 25 Hz one keeps it).
+  ASSERT_EQ(same.motion.spin_W.cols(), smooth.motion.spin_W.cols());
+  const Eigen::Index mid = same.motion.spin_W.cols() / 2;
+  const double kept = same.motion.spin_W.row(2).segment(mid - 50, 100).cwiseAbs().maxCoeff();
+  const double left = smooth.motion.spin_W.row(2).segment(mid - 50, 100).cwiseAbs().maxCoeff();
+  EXPECT_GT(kept, 0.0);
+  EXPECT_LT(left, 0.1 * kept) << left << " of " << kept;
+  options.derivatives.base_lowpass = ButterworthOptions{true, 80.0, 2};  // above Nyquist at 100 Hz
+  EXPECT_NE(CheckAnalysisOptions(options, 0.01).find("base smoothing"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace zmpkit

@@ -51,6 +51,14 @@ struct AnalysisOptions {
   /// is at most this [m]: more is a model and a log that disagree (a link length, a joint's offset
   /// or sign, the base pose), far above what encoder rounding gives (docs/analysis.md).
   double max_logged_link_rms_m{0.01};
+  /// The sanity checks of real-data trouble (docs/analysis.md, "Sanity checks"): the largest
+  /// smoothed CoM acceleration a walk has, in g (more: a base pose that jumps);
+  double max_com_acceleration_g{3.0};
+  /// the largest share of the stance time the full reference ZMP may lie outside the support
+  /// polygon by more than spikes.max_outside_sole_m;
+  double max_reference_outside_share{0.2};
+  /// the largest median distance of a loaded sole's origin from the ZMP plane [m].
+  double max_sole_plane_distance_m{0.02};
 };
 
 /// "" or the first setting that is wrong, with its value and what is allowed.
@@ -100,6 +108,8 @@ struct ZmpAnalysis {
   double plane_z{0.0};
   double gravity{0.0};
   int savitzky_golay_window_samples{0};
+  /// What the rate changed in the settings (ScaledToRate), as said to the user.
+  std::vector<std::string> setting_notes;
   TrialMotion motion;
   ReferenceZmps reference;
   /// The trial's logged link positions against the kinematics, and Eq.4 from them when every

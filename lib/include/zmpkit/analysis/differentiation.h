@@ -24,9 +24,26 @@ struct DerivativeOptions {
   /// Smoothing before differentiation: 2nd-order Butterworth at 25 Hz, run forward and backward
   /// (a 4th-order zero-lag response); off = none.
   ButterworthOptions lowpass{true, 25.0, 2};
+  /// The cut-off above is a default that scales with the rate: where it is above
+  /// kDefaultCutoffShareOfNyquist of the Nyquist frequency it becomes that share (a 50 Hz log:
+  /// 12.5 Hz; 100 Hz and faster keep 25 Hz). false: the cut-off as given (--lowpass-hz), and
+  /// refused above Nyquist.
+  bool lowpass_scales_with_rate{true};
+  /// The base pose's own smoothing before its rates (--base-lowpass-hz): a real base estimate is
+  /// noisier than the encoders. Empty: the joints' (`lowpass`).
+  std::optional<ButterworthOptions> base_lowpass;
 };
 
-/// "" or what is wrong with the options at this sample step (window, order, cutoff against Nyquist).
+/// The share of the Nyquist frequency a default cut-off is held to (DerivativeOptions).
+inline constexpr double kDefaultCutoffShareOfNyquist = 0.5;
+
+/// The options as they apply at step dt: a default cut-off scaled to the rate, and the Savitzky-
+/// Golay window as the samples it takes (window_s = samples x dt). Each value that changes gets a
+/// line in `notes` (when given), which the analysis reports.
+DerivativeOptions ScaledToRate(const DerivativeOptions& options, double dt, std::vector<std::string>* notes);
+
+/// "" or what is wrong with the options at this sample step (window, order, cutoff against Nyquist),
+/// after ScaledToRate.
 std::string CheckDerivativeOptions(const DerivativeOptions& options, double dt);
 
 /// Smooths and differentiates series sampled at one step dt. Built once per trial: the filter

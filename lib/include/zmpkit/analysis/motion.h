@@ -105,7 +105,10 @@ std::optional<BaseChannels> FindBaseChannels(const Trial& trial, const RobotMode
 /// Kinematics over every sample. Errors (no model, a joint of the model not logged, no base pose
 /// for a floating base) go to `sink` and give nullopt; samples with a masked joint or base value
 /// are invalid and NaN, and counted.
+/// `base_differentiator` (when given) smooths and differentiates the base pose instead of
+/// `differentiator` (DerivativeOptions::base_lowpass).
 std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differentiator& differentiator,
-                                              DiagnosticSink& sink, const std::string& path);
+                                              DiagnosticSink& sink, const std::string& path,
+                                              const Differentiator* base_differentiator = nullptr);
 
 }  // namespace zmpkit
