@@ -163,7 +163,6 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
   a.options = options;
   // The settings as they apply at this rate (a default cut-off held under Nyquist), said in notes.
   a.options.derivatives = ScaledToRate(options.derivatives, *dt, &a.setting_notes);
-  for (const std::string& note : a.setting_notes) sink.Note(path, 0, 0, note);
   a.t = trial.time().t;
   a.dt = *dt;
   a.gravity = trial.settings().gravity;
@@ -270,6 +269,7 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
   FlagSpikes(a, flagged_distances);
   CompareAll(a, trial);
   AddLoggedLinkChecks(a);
+  for (const std::string& note : a.setting_notes) sink.Note(path, 0, 0, note);
   return a;
 }
 

@@ -147,6 +147,7 @@ TEST(AnalysisTest, BadOptionsAndTimeBasesAreErrorsThatSayWhy) {
   const StandingTrial standing = MakeStandingTrial(50, 0.01);
   AnalysisOptions options;
   options.derivatives.lowpass.cutoff_hz = 80.0;  // above Nyquist at 100 Hz
+  options.derivatives.lowpass_scales_with_rate = false;  // given, as --lowpass-hz gives it: not scaled
   CollectingSink sink;
   EXPECT_FALSE(Analyze(standing.trial, options, sink, "standing").has_value());
   ASSERT_EQ(sink.error_count(), 1u);
