@@ -4,7 +4,7 @@ add_executable(zmpkit_cli
   overview.cpp  # zmpkit alone: the verbs and the exit codes
   exit_codes.cpp
   model_info.cpp
-  info.cpp info_resolved.cpp export.cpp  # zmpkit info / export (importers)
+  info.cpp info_resolved.cpp export.cpp time_base_options.h  # zmpkit info / export (importers); the time-base options of every verb
   simulate.cpp  # zmpkit simulate (samples/sim)
   analyze.cpp analysis_summary.cpp analysis_options.cpp  # zmpkit analyze (lib/analysis)
   figures.cpp  # zmpkit figures (lib/render)

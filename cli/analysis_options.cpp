@@ -7,13 +7,18 @@
 
 namespace zmpkit::cli {
 
-std::optional<ImportedTrial> ImportForCli(const std::string& path, const std::string& format, const std::string& model,
-                                          const std::string& missing_joints = "error");  // info.cpp
 void AddMissingJointsOption(CLI::App* command, std::string& policy);  // info.cpp
 
 AnalysisOptions AnalysisCommandLine::Resolved() const {
   AnalysisOptions resolved = options;
   resolved.derivatives.lowpass.enabled = !no_lowpass;
+  // A cut-off given on the command line is taken as given; the default scales with the rate.
+  resolved.derivatives.lowpass_scales_with_rate = !lowpass_given;
+  if (base_lowpass_hz > 0.0) {
+    resolved.derivatives.base_lowpass = ButterworthOptions{true, base_lowpass_hz, resolved.derivatives.lowpass.order};
+  } else if (no_base_lowpass) {
+    resolved.derivatives.base_lowpass = ButterworthOptions{false, resolved.derivatives.lowpass.cutoff_hz, 2};
+  }
   resolved.derivatives.savitzky_golay.enabled = !no_savitzky_golay;
   resolved.compensate_mass_below_sensor = !no_mass_compensation;
   if (wrench_lowpass_hz > 0.0) {
@@ -29,8 +34,14 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisCommandLine& c) {
   cmd->add_option("--format", c.format, "Force an importer");
   cmd->add_option("--model", c.model, "A robot model, overriding the trial's");
   AddMissingJointsOption(cmd, c.missing_joints);
-  cmd->add_option("--lowpass-hz", o.derivatives.lowpass.cutoff_hz, "Motion smoothing: Butterworth cut-off [Hz]")
-      ->capture_default_str();
+  AddTimeBaseOptions(cmd, c.time_base);
+  cmd->add_option("--lowpass-hz", o.derivatives.lowpass.cutoff_hz,
+                  "Motion smoothing: Butterworth cut-off [Hz] (default: 25 Hz, at most half of Nyquist)")
+      ->capture_default_str()
+      ->each([&c](const std::string&) { c.lowpass_given = true; });
+  cmd->add_option("--base-lowpass-hz", c.base_lowpass_hz,
+                  "The base pose's own smoothing: Butterworth cut-off [Hz] (default: the motion's)");
+  cmd->add_flag("--no-base-lowpass", c.no_base_lowpass, "No smoothing of the base pose before its rates");
   cmd->add_option("--lowpass-order", o.derivatives.lowpass.order, "Motion smoothing: Butterworth order (run twice)")
       ->capture_default_str();
   cmd->add_flag("--no-lowpass", c.no_lowpass, "No motion smoothing before differentiation");
@@ -58,7 +69,8 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisCommandLine& c) {
 
 std::optional<AnalyzedTrial> ImportAndAnalyzeTrial(const AnalysisCommandLine& line, std::string_view verb,
                                                    int& exit_code) {
-  std::optional<ImportedTrial> imported = ImportForCli(line.path, line.format, line.model, line.missing_joints);
+  std::optional<ImportedTrial> imported =
+      ImportForCli(line.path, line.format, line.model, line.missing_joints, line.time_base);
   if (!imported) {
     exit_code = kBadInput;
     return std::nullopt;

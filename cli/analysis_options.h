@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "time_base_options.h"
 #include "zmpkit/analysis/analysis.h"
 #include "zmpkit/io/importer.h"
 
@@ -17,6 +18,10 @@ struct AnalysisCommandLine {
   std::string missing_joints{"error"};  ///< --missing-joints: error or zero
   bool no_savitzky_golay{false}, no_lowpass{false}, no_mass_compensation{false};
   double wrench_lowpass_hz{0.0};
+  bool lowpass_given{false};
+  double base_lowpass_hz{0.0};
+  bool no_base_lowpass{false};
+  TimeBaseCommandLine time_base;
   AnalysisOptions options;
 
   /// The options with the on/off flags applied.

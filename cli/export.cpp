@@ -9,15 +9,13 @@
 #include <fmt/format.h>
 
 #include "exit_codes.h"
+#include "time_base_options.h"
 #include "verbs.h"
 #include "zmpkit/io/export.h"
 #include "zmpkit/io/importer.h"
 #include "zmpkit/io/model_bundle.h"
 
 namespace zmpkit::cli {
-
-std::optional<ImportedTrial> ImportForCli(const std::string& path, const std::string& format, const std::string& model,
-                                          const std::string& missing_joints = "error");  // info.cpp
 
 namespace {
 struct ExportOptions {
@@ -26,6 +24,7 @@ struct ExportOptions {
   std::string format;
   std::string model;
   bool with_model{false};
+  TimeBaseCommandLine time_base;
 };
 
 // The trial with its model's file now the copy in `out` (so the manifest names the copy), or
@@ -52,7 +51,7 @@ std::optional<Trial> WithBundledModel(const Trial& trial, const std::string& out
 }
 
 int RunExport(const ExportOptions& options) {
-  std::optional<ImportedTrial> imported = ImportForCli(options.path, options.format, options.model);
+  std::optional<ImportedTrial> imported = ImportForCli(options.path, options.format, options.model, "error", options.time_base);
   if (!imported) return kBadInput;
   std::optional<Trial> bundled;
   if (options.with_model) {
@@ -80,6 +79,7 @@ void RegisterExportVerb(CLI::App& app, VerbRunner& runner) {
   command->add_option("--model", options->model, "A robot model for joint and sensor names");
   command->add_flag("--with-model", options->with_model,
                     "Copy the robot model and its meshes into DIR/model/ and name that copy in trial.yaml");
+  AddTimeBaseOptions(command, options->time_base);
   command->callback([options, &runner] { runner = [options] { return RunExport(*options); }; });
 }
 

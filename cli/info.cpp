@@ -10,6 +10,7 @@
 
 #include "exit_codes.h"
 #include "info_resolved.h"
+#include "time_base_options.h"
 #include "verbs.h"
 #include "zmpkit/io/importer.h"
 #include "zmpkit/model/robot_model.h"
@@ -26,6 +27,7 @@ struct InfoOptions {
   std::string model;
   std::string missing_joints{"error"};
   bool json{false};
+  TimeBaseCommandLine time_base;
 };
 
 nlohmann::json ReportJson(const ImportReport& report, const Trial& trial) {
@@ -104,9 +106,10 @@ void AddMissingJointsOption(CLI::App* command, std::string& policy) {
 
 /// Imports a trial for a verb; prints diagnostics; nullopt means "exit with kBadInput".
 std::optional<ImportedTrial> ImportForCli(const std::string& path, const std::string& format, const std::string& model,
-                                          const std::string& missing_joints) {
+                                          const std::string& missing_joints, const TimeBaseCommandLine& time_base) {
   CollectingSink sink;
   ImportOptions options;
+  time_base.ApplyTo(options);
   options.format = format;
   options.model = model;
   options.missing_joints = missing_joints == "zero" ? ImportOptions::MissingJoints::kZero : ImportOptions::MissingJoints::kError;
@@ -123,9 +126,11 @@ void RegisterIoVerbs(CLI::App& app, VerbRunner& runner) {
   info->add_option("--format", options->format, "Force an importer (zmpkit_csv, delimited, hrpsys_seqplay, hrpsys_datalogger, openhrp_log, grxui_csv)");
   info->add_option("--model", options->model, "A robot model for joint and sensor names");
   AddMissingJointsOption(info, options->missing_joints);
+  AddTimeBaseOptions(info, options->time_base);
   info->callback([options, &runner] {
     runner = [options] {
-      std::optional<ImportedTrial> imported = ImportForCli(options->path, options->format, options->model, options->missing_joints);
+      std::optional<ImportedTrial> imported = ImportForCli(options->path, options->format, options->model, options->missing_joints,
+                                                             options->time_base);
       if (!imported) return static_cast<int>(kBadInput);
       if (options->json) {
         fmt::print("{}\n", ReportJson(imported->report, imported->trial).dump(2));

@@ -13,7 +13,8 @@ inline constexpr std::string_view kRootKeys[] = {"zmpkit_trial", "name",  "forma
                                                  "settings",     "ports", "sensors", "soles", "files",
                                                  "fixed_joints"};
 inline constexpr std::string_view kRobotKeys[] = {"model"};
-inline constexpr std::string_view kSettingsKeys[] = {"gravity", "zmp_plane_height", "fixed_base", "gap_factor"};
+inline constexpr std::string_view kSettingsKeys[] = {"gravity",    "zmp_plane_height", "fixed_base",
+                                                     "gap_factor", "resample_hz",      "time_jitter_tolerance"};
 inline constexpr std::string_view kSensorKeys[] = {"name", "link", "translation", "rotation", "rpy", "rpy_unit", "side"};
 inline constexpr std::string_view kSoleKeys[] = {"name",     "link",    "translation", "rotation",
                                                  "rpy",      "rpy_unit", "polygon",     "side"};

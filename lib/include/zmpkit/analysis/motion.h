@@ -91,7 +91,7 @@ std::vector<FootGeometry> FindFeet(const Trial& trial, const RobotModel& model);
 std::string SideFromName(std::string_view name);
 
 /// The sample step of a trial's time base, or an error when it is not uniform within 1 %
-/// (the filters and derivatives assume one step; resample on import).
+/// (kUniformStepTolerance: the filters and derivatives assume one step; importers resample).
 std::optional<double> UniformStep(const TimeBase& time, DiagnosticSink& sink, const std::string& path);
 
 /// For each model coordinate (q order), the component of the trial's joint-position channel that
@@ -115,7 +115,10 @@ std::optional<BaseChannels> FindBaseChannels(const Trial& trial, const RobotMode
 /// Kinematics over every sample. Errors (no model, a joint of the model not logged, no base pose
 /// for a floating base) go to `sink` and give nullopt; samples with a masked joint or base value
 /// are invalid and NaN, and counted.
+/// `base_differentiator` (when given) smooths and differentiates the base pose instead of
+/// `differentiator` (DerivativeOptions::base_lowpass).
 std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differentiator& differentiator,
-                                              DiagnosticSink& sink, const std::string& path);
+                                              DiagnosticSink& sink, const std::string& path,
+                                              const Differentiator* base_differentiator = nullptr);
 
 }  // namespace zmpkit
