@@ -38,8 +38,13 @@ target_sources(zmpkit_core PRIVATE
   model/urdf_loader.cpp
   model/mjcf_loader.cpp
   model/urdf/console_capture.cpp
+  model/urdf/sensor_elements.cpp
   model/urdf/sole_support.cpp
   model/urdf/xml_support.cpp
+  # model/: mesh files (STL, COLLADA) and soles from frames and shapes, for every loader
+  model/mesh_file_stl.cpp
+  model/mesh_file_collada.cpp
+  model/sole_sources.cpp
 )
 
 target_include_directories(zmpkit_core PUBLIC

@@ -34,7 +34,7 @@ add_dependencies(cli_test zmpkit_cli)
 zmpkit_add_test(vrml_loader_test SOURCES model/vrml_loader_test.cpp)
 
 # URDF / MJCF loader tests and the MuJoCo kinematics oracle
-zmpkit_add_test(urdf_loader_test SOURCES model/urdf_loader_test.cpp LIBS console_bridge::console_bridge)
+zmpkit_add_test(urdf_loader_test SOURCES model/urdf_loader_test.cpp model/urdf_in_the_wild_test.cpp LIBS console_bridge::console_bridge)
 zmpkit_add_test(mjcf_loader_test SOURCES model/mjcf_loader_test.cpp LIBS mujoco::mujoco)
 zmpkit_add_test(kinematics_oracle_test SOURCES model/kinematics_oracle_test.cpp LIBS mujoco::mujoco)
 

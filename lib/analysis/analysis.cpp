@@ -30,21 +30,23 @@ ZmpSeries PointChannel(const Channel& channel) {
   return s;
 }
 
-// A wrench channel as the CoP reads it: the logged one, or when the options ask for smoothing, a
-// zero-phase low-passed copy made in `smoothed`.
-const Channel& WrenchChannel(const Channel& logged, const std::vector<SecondOrderSection>& lowpass, Channel& smoothed) {
-  if (lowpass.empty()) return logged;
+// A wrench channel as the CoP reads it: the logged one, or when the options ask for smoothing or
+// the sensor reads the opposite wrench (Sensor::wrench_sign = -1, iDynTree's parent_to_child), a
+// zero-phase low-passed and/or negated copy made in `made`.
+const Channel& WrenchChannel(const Channel& logged, const std::vector<SecondOrderSection>& lowpass, double sign,
+                             Channel& made) {
+  if (lowpass.empty() && sign == 1.0) return logged;
   const std::size_t n = logged.series.size();
   Eigen::MatrixXd values(logged.series.components(), n);
   std::vector<double> row(n), smooth(n);
   for (std::size_t c = 0; c < logged.series.components(); ++c) {
     for (std::size_t k = 0; k < n; ++k) row[k] = logged.series.value(c, k);
-    FiltFilt(lowpass, row, smooth);
-    for (std::size_t k = 0; k < n; ++k) values(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(k)) = smooth[k];
+    if (!lowpass.empty()) FiltFilt(lowpass, row, smooth);
+    const std::vector<double>& source = lowpass.empty() ? row : smooth;
+    for (std::size_t k = 0; k < n; ++k) values(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(k)) = sign * source[k];
   }
-  smoothed = Channel{logged.key, logged.frame, logged.source,
-                     Series::FromValues(logged.series.component_names(), std::move(values))};
-  return smoothed;
+  made = Channel{logged.key, logged.frame, logged.source, Series::FromValues(logged.series.component_names(), std::move(values))};
+  return made;
 }
 
 // A sanity check per logged link origin, after the sensors' (which keep their places: the force
@@ -190,10 +192,11 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
     FootAnalysis foot;
     foot.geometry = a.motion.feet[f];
     Channel smoothed_force, smoothed_moment;
+    const double sign = model.sensors[static_cast<std::size_t>(foot.geometry.sensor_index)].wrench_sign;
     const Channel& force =
-        WrenchChannel(*trial.Find(Role::kFootForce, foot.geometry.sensor), wrench_lowpass, smoothed_force);
+        WrenchChannel(*trial.Find(Role::kFootForce, foot.geometry.sensor), wrench_lowpass, sign, smoothed_force);
     const Channel& moment =
-        WrenchChannel(*trial.Find(Role::kFootMoment, foot.geometry.sensor), wrench_lowpass, smoothed_moment);
+        WrenchChannel(*trial.Find(Role::kFootMoment, foot.geometry.sensor), wrench_lowpass, sign, smoothed_moment);
     foot.cop = ComputeFootCop(force, moment, foot.geometry, a.motion.foot_motion[f], actual_options);
     foot.fz.resize(n);
     for (std::size_t k = 0; k < n; ++k) foot.fz[k] = foot.cop.F_W(2, static_cast<Eigen::Index>(k));

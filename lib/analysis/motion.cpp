@@ -251,7 +251,8 @@ std::vector<FootGeometry> FindFeet(const Trial& trial, const RobotModel& model) 
     FootGeometry foot;
     foot.sensor = sensor.name;
     foot.sensor_index = static_cast<int>(s);
-    if (const Sole* sole = model.FindSoleOnLink(sensor.link)) {
+    // A sole frame without a polygon (a model that names l_sole but draws no sole) is no sole here.
+    if (const Sole* sole = model.FindSoleOnLink(sensor.link); sole != nullptr && sole->polygon_F.size() >= 3) {
       foot.sole = sole->name;
       foot.sole_index = static_cast<int>(sole - model.soles.data());
     }

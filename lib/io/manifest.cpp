@@ -252,6 +252,7 @@ std::optional<Manifest> ReadManifest(const std::filesystem::path& path, Diagnost
         pose.name = reader.String(node["name"], "name");
         pose.link = reader.String(node["link"], "link");
         pose.X_LS = reader.Pose(node);
+        pose.has_pose = node["translation"] || node["rotation"] || node["rpy"];
         if (const YAML::Node polygon = node["polygon"]) {
           for (const YAML::Node& vertex : polygon) {
             const std::vector<double> xy = reader.Numbers(vertex, "polygon vertex", 2);
@@ -313,8 +314,10 @@ bool ApplyModelOverrides(const Manifest& manifest, RobotModel& model, Diagnostic
       target = &model.soles.back();
       target->name = pose.name;
     }
+    // A sole named without a pose keeps the frame the model gives it on the same link (a sole
+    // frame such as iCub's l_sole, whose polygon the manifest adds).
+    if (pose.has_pose || target->link != link) target->X_LF = pose.X_LS;
     target->link = link;
-    target->X_LF = pose.X_LS;
     if (!pose.polygon.empty()) target->polygon_F = pose.polygon;
     target->origin = fmt::format("manifest {}:{}", manifest.path.filename().string(), pose.line);
   }

@@ -56,6 +56,7 @@ struct ManifestPose {
   std::string name;
   std::string link;
   RigidTransform X_LS;
+  bool has_pose{false};  ///< translation, rotation or rpy given; else a sole keeps the model's frame
   std::vector<Eigen::Vector2d> polygon;  ///< soles only
   int line{0};
 };

@@ -63,7 +63,12 @@ class ManifestImporter final : public Importer {
     for (const auto& [port, role] : manifest->ports) resolved.port_roles.emplace(port, role);
     const std::filesystem::path model_path = !options.model.empty() ? options.model : manifest->robot;
     if (!options.loaded_model && !model_path.empty()) {
-      std::optional<RobotModel> model = LoadRobotModel(model_path, ModelLoadOptions{}, sink);
+      // The manifest's soles are applied below: the loader must not warn about feet they cover.
+      ModelLoadOptions load_options;
+      for (const ManifestPose& sole : manifest->soles) {
+        load_options.supplied_soles.push_back({sole.name, sole.link, !sole.polygon.empty()});
+      }
+      std::optional<RobotModel> model = LoadRobotModel(model_path, load_options, sink);
       if (!model) return std::nullopt;
       if (!ApplyModelOverrides(*manifest, *model, sink)) return std::nullopt;
       resolved.loaded_model = std::make_shared<RobotModel>(std::move(*model));

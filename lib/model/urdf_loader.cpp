@@ -31,14 +31,16 @@
 //    <color>, else the named top-level material's, else grey.
 //  - Soles: rsdf planar surfaces (ModelLoadOptions::sole_files, else `*.rsdf` beside the URDF and
 //    in ../rsdf/<robot name>/), one per foot link (the one named exactly LeftFoot/RightFoot, else
-//    the first); else the foot link's lowest collision (then visual) box. See sole_support.h.
-//  - Sensors: URDF has no standard force/torque element. Top-level urdfdom-style
-//    <sensor name type><parent link/><origin/></sensor> elements are read: type "force_torque"
-//    → kForceTorque, "gyro" → kGyro, "accelerometer" → kAccelerometer. Without a type (JVRC-1
-//    writes none) and without a <camera> or <ray> child, a name holding "gyro" is a gyro, one
-//    holding "gsensor" or "accel" an accelerometer, and any other a force/torque sensor (JVRC's
-//    lfsensor, rfsensor, lhsensor, rhsensor). A "_SENSOR" suffix is dropped from the name
-//    (lfsensor_SENSOR → lfsensor). Cameras, rangers and other kinds are skipped, with one note.
+//    the first); else a massless link on fixed joints whose name ends in "sole" (iCub's l_sole),
+//    as the sole frame on the link it hangs from, its polygon from that link's box or mesh
+//    footprint (sole_sources.h); else the foot link's lowest collision (then visual) box, else
+//    its mesh footprint. See sole_support.h.
+//  - Fixed and floating joints: an <axis> is ignored with a note (urdfdom does not read it).
+//  - A visual's material named but defined nowhere (Choreonoid's export) is grey, with a note.
+//  - <gazebo>, <transmission> and other top-level extension elements: one note counts them.
+//  - Sensors: top-level <sensor> elements, iDynTree's and urdfdom's form (<parent link> or, for
+//    force/torque, <parent joint> with <force_torque><frame>/<measure_direction>); untyped ones
+//    (JVRC-1) by name. See urdf/sensor_elements.h for the poses and signs.
 
 #include <algorithm>
 #include <array>
@@ -54,6 +56,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "model/urdf/console_capture.h"
+#include "model/urdf/sensor_elements.h"
 #include "model/urdf/sole_support.h"
 #include "model/urdf/xml_support.h"
 #include "zmpkit/model/loader.h"
@@ -101,6 +104,7 @@ class UrdfReader {
 
  private:
   bool ValidateDocument(const XMLElement* robot);
+  void NoteExtensionElements(const XMLElement* robot);
   void ValidateLink(const XMLElement* element, LinkXml& link);
   void ValidateShape(const XMLElement* holder, const std::string& link);
   void ValidateJoint(const XMLElement* element, JointXml& joint);
@@ -115,7 +119,6 @@ class UrdfReader {
   std::string ResolveMesh(const std::string& filename);
   Eigen::Vector4d VisualRgba(const XMLElement* visual) const;
   void AddSoles(RobotModel& model);
-  void AddSensors(const XMLElement* robot, RobotModel& model);
 
   fs::path path_;
   const ModelLoadOptions& options_;
@@ -152,7 +155,7 @@ std::optional<RobotModel> UrdfReader::Load() {
   model.name = urdf->getName();
   model.source_path = report_.path();
   if (!Build(*urdf, model)) return std::nullopt;
-  AddSensors(robot, model);
+  model_internal::AddUrdfSensors(robot, model, report_);
   AddSoles(model);
   if (report_.errors() > 0) return std::nullopt;
   return model;
@@ -219,12 +222,42 @@ bool UrdfReader::ValidateDocument(const XMLElement* robot) {
     joint_index_.emplace(joint.name, static_cast<int>(joints_.size()));
     joints_.push_back(std::move(joint));
   }
+  NoteExtensionElements(robot);
   if (report_.errors() > 0) return false;
   if (links_.empty()) {
     report_.Error(robot, "", "<robot> has no <link>; expected at least one link");
     return false;
   }
   return ValidateTree();
+}
+
+// <gazebo>, <transmission> and other elements URDF readers skip (urdfdom does): one note names
+// each kind with its count and first line, so nothing is dropped unseen.
+void UrdfReader::NoteExtensionElements(const XMLElement* robot) {
+  struct Seen {
+    int count{0};
+    int first_line{0};
+  };
+  std::vector<std::pair<std::string, Seen>> seen;  // in order of first appearance
+  for (const XMLElement* element = robot->FirstChildElement(); element != nullptr;
+       element = element->NextSiblingElement()) {
+    const std::string_view kind = element->Name();
+    if (kind == "link" || kind == "joint" || kind == "material" || kind == "sensor") continue;
+    auto it = std::find_if(seen.begin(), seen.end(), [&](const auto& s) { return s.first == kind; });
+    if (it == seen.end()) {
+      seen.push_back({std::string(kind), Seen{0, element->GetLineNum()}});
+      it = seen.end() - 1;
+    }
+    ++it->second.count;
+  }
+  if (seen.empty()) return;
+  std::vector<std::string> parts;
+  for (const auto& [kind, s] : seen) {
+    parts.push_back(fmt::format("{} <{}> (first at line {})", s.count, kind, s.first_line));
+  }
+  report_.Note(seen.front().second.first_line, "",
+               fmt::format("extension elements ignored (zmpkit reads links, joints, materials and sensors): {}",
+                           fmt::join(parts, ", ")));
 }
 
 void UrdfReader::ValidateLink(const XMLElement* element, LinkXml& link) {
@@ -306,10 +339,12 @@ void UrdfReader::ValidateShape(const XMLElement* holder, const std::string& link
     } else if (const char* name = material->Attribute("name");
                name != nullptr && material->FirstChildElement("texture") == nullptr &&
                material_rgba_.find(name) == material_rgba_.end()) {
-      report_.Error(material, link,
-                    fmt::format("link '{}': material '{}' is not defined; expected a top-level <material "
-                                "name=\"{}\"> or a <color> inside this one",
-                                link, name, name));
+      // Choreonoid's URDF export names materials it never defines; RViz draws them in a default
+      // colour, and urdfdom warns (ParseWithUrdfdom drops its warning: this note says it).
+      report_.Note(material->GetLineNum(), link,
+                   fmt::format("link '{}': material '{}' is defined nowhere (no top-level <material "
+                               "name=\"{}\"> and no <color> here): drawn in the default grey",
+                               link, name, name));
     }
   }
 }
@@ -348,7 +383,16 @@ void UrdfReader::ValidateJoint(const XMLElement* element, JointXml& joint) {
     (std::string_view(role) == "parent" ? joint.parent : joint.child) = link;
   }
   model_internal::ReadOrigin(element->FirstChildElement("origin"), joint.name, report_);
-  if (const XMLElement* axis = element->FirstChildElement("axis")) {
+  const XMLElement* axis = element->FirstChildElement("axis");
+  if (axis != nullptr && (joint.type == "fixed" || joint.type == "floating")) {
+    // urdfdom and ROS do not read the axis of these joints; generated URDFs (iCub's) write
+    // <axis xyz="0 0 0"/> on them.
+    report_.Note(axis->GetLineNum(), joint.name,
+                 fmt::format("joint '{}' is {}: its <axis{}> is ignored", joint.name, joint.type,
+                             axis->Attribute("xyz") != nullptr
+                                 ? fmt::format(" xyz=\"{}\"", axis->Attribute("xyz"))
+                                 : std::string()));
+  } else if (axis != nullptr) {
     if (auto xyz = report_.Numbers(axis, "xyz", 3, joint.name, "three numbers x y z (a non-zero axis)", false)) {
       if (Eigen::Vector3d((*xyz)[0], (*xyz)[1], (*xyz)[2]).norm() < 1e-12) {
         report_.Error(axis, joint.name,
@@ -492,6 +536,11 @@ urdf::ModelInterfaceSharedPtr UrdfReader::ParseWithUrdfdom(const std::string& te
   }
   bool failed = !exception.empty();
   for (const auto& message : messages) {
+    // ValidateShape has noted each undefined material at its line.
+    if (!message.error && message.text.starts_with("link '") && message.text.find("' material '") != std::string::npos &&
+        message.text.ends_with("' undefined.")) {
+      continue;
+    }
     const int line = LineOfNamedThing(message.text);
     if (message.error) {
       failed = true;
@@ -760,78 +809,6 @@ std::string UrdfReader::ResolveMesh(const std::string& filename) {
   return (it->second / inside).lexically_normal().string();
 }
 
-void UrdfReader::AddSensors(const XMLElement* robot, RobotModel& model) {
-  std::vector<std::string> skipped;
-  for (const XMLElement* element = robot->FirstChildElement("sensor"); element != nullptr;
-       element = element->NextSiblingElement("sensor")) {
-    const char* name_attribute = element->Attribute("name");
-    std::string name = name_attribute != nullptr ? name_attribute : "";
-    const std::string type = model_internal::ToLower(element->Attribute("type") ? element->Attribute("type") : "");
-    const std::string lower_name = model_internal::ToLower(name);
-    std::optional<Sensor::Type> kind;
-    if (type == "force_torque" || type == "force-torque" || type == "forcetorque") {
-      kind = Sensor::Type::kForceTorque;
-    } else if (type == "gyro" || type == "gyroscope") {
-      kind = Sensor::Type::kGyro;
-    } else if (type == "accelerometer" || type == "acc") {
-      kind = Sensor::Type::kAccelerometer;
-    } else if (type.empty() && element->FirstChildElement("camera") == nullptr &&
-               element->FirstChildElement("ray") == nullptr) {
-      if (lower_name.find("gyro") != std::string::npos) {
-        kind = Sensor::Type::kGyro;
-      } else if (lower_name.find("gsensor") != std::string::npos || lower_name.find("accel") != std::string::npos) {
-        kind = Sensor::Type::kAccelerometer;
-      } else {
-        kind = Sensor::Type::kForceTorque;
-      }
-    }
-    if (!kind) {
-      skipped.push_back(name.empty() ? fmt::format("line {}", element->GetLineNum()) : name);
-      continue;
-    }
-    if (name.empty()) {
-      report_.Error(element, "", "<sensor> has no 'name' attribute; expected the sensor's name");
-      continue;
-    }
-    for (const std::string_view suffix : {"_SENSOR", "_sensor"}) {
-      if (name.size() > suffix.size() && name.ends_with(suffix)) name.resize(name.size() - suffix.size());
-    }
-    const XMLElement* parent = element->FirstChildElement("parent");
-    const char* link_name = parent != nullptr ? parent->Attribute("link") : nullptr;
-    if (link_name == nullptr) {
-      report_.Error(element, name,
-                    fmt::format("sensor '{}' has no <parent link=\"...\"/>; expected the link it is mounted on", name));
-      continue;
-    }
-    const int link = model.FindLink(link_name);
-    if (link < 0) {
-      report_.Error(parent, name,
-                    fmt::format("sensor '{}': parent link '{}' is not a link of the model; expected the name of "
-                                "a <link>",
-                                name, link_name));
-      continue;
-    }
-    const auto X_LS = model_internal::ReadOrigin(element->FirstChildElement("origin"), name, report_);
-    if (!X_LS) continue;
-    if (model.FindSensor(name) != nullptr) {
-      report_.Error(element, name, fmt::format("sensor '{}' is defined twice; expected unique sensor names", name));
-      continue;
-    }
-    Sensor sensor;
-    sensor.name = name;
-    sensor.type = *kind;
-    sensor.link = link;
-    sensor.X_LS = *X_LS;
-    model.sensors.push_back(std::move(sensor));
-  }
-  if (!skipped.empty()) {
-    report_.Note(0, "",
-                 fmt::format("{} <sensor> element{} of kinds zmpkit does not model (cameras, rangers, ...) "
-                             "skipped: {}",
-                             skipped.size(), skipped.size() == 1 ? "" : "s", fmt::join(skipped, ", ")));
-  }
-}
-
 void UrdfReader::AddSoles(RobotModel& model) {
   std::vector<model_internal::PlanarSurface> surfaces;
   if (!options_.sole_files.empty()) {
@@ -848,6 +825,8 @@ void UrdfReader::AddSoles(RobotModel& model) {
     }
   }
   model_internal::AddSolesFromSurfaces(surfaces, options_, model, report_.sink());
+  const std::vector<NamedFrame> frames = model_internal::FramesOfMasslessLinks(model);
+  AddSolesFromNamedFrames(frames, model, report_.path(), options_.supplied_soles, report_.sink());
   model_internal::AddSolesFromBoxes(options_, report_.path(), model, report_.sink());
 }
 

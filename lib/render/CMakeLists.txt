@@ -70,4 +70,4 @@ set_source_files_properties(yuv_convert.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_
 target_include_directories(zmpkit_render PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # render/... private headers
 find_package(Threads REQUIRED)
 target_link_libraries(zmpkit_render PUBLIC zmpkit::core PRIVATE Threads::Threads PkgConfig::cairo PkgConfig::ffmpeg
-  PkgConfig::osmesa PkgConfig::libpng zmpkit::opencv tinyxml2::tinyxml2)
+  PkgConfig::osmesa PkgConfig::libpng zmpkit::opencv)

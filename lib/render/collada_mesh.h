@@ -2,15 +2,8 @@
 // Triangle meshes from COLLADA (.dae) files (lib/render only): what many URDF packages, JVRC-1's among
 // them, point their visuals and collisions at.
 //
-// What is read: every <mesh> of <library_geometries> that the visual scene instantiates (nodes with
-// their <matrix>, <translate>, <rotate>, <scale> applied down the tree, <instance_node> followed), or
-// every geometry once when the file has no visual scene; in each mesh the <triangles>, <polylist> and
-// <polygons> primitives (polygons fanned into triangles) indexed into the POSITION source of its
-// <vertices>; lengths scaled by the asset's <unit meter>. Materials, normals and texture coordinates
-// are not read (faces are flat-shaded from their winding, as for STL).
-//
-// <up_axis> is not applied, as RViz, Gazebo and MoveIt do not apply it either: URDF meshes are made
-// to be placed in their link frame as their coordinates stand, whatever axis the file calls up.
+// The file is read by zmpkit::core (zmpkit/model/mesh_file.h says what is read, and why <up_axis> is
+// not applied).
 
 #include <filesystem>
 #include <optional>
@@ -18,12 +11,10 @@
 
 #include <Eigen/Core>
 
+#include "zmpkit/model/mesh_file.h"
 #include "zmpkit/render/scene3d.h"
 
 namespace zmpkit::render {
-
-/// Whether `path` names a COLLADA file (extension .dae, in any case).
-bool IsColladaPath(const std::filesystem::path& path);
 
 /// The triangles of the COLLADA file at `path`, each vertex scaled by the file's unit and then by
 /// `scale`, each face flat. nullopt with `why` (the file, the line where the file says where, what

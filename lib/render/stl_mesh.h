@@ -1,6 +1,7 @@
 #pragma once
 // Triangle meshes from STL files (lib/render only), binary or ASCII: what URDF models most often
-// point their mesh visuals at. Other mesh formats are not read (the scene counts them).
+// point their mesh visuals at. The file is read by zmpkit::core (zmpkit/model/mesh_file.h); other
+// mesh formats are not read (the scene counts them).
 
 #include <filesystem>
 #include <optional>
@@ -8,12 +9,10 @@
 
 #include <Eigen/Core>
 
+#include "zmpkit/model/mesh_file.h"
 #include "zmpkit/render/scene3d.h"
 
 namespace zmpkit::render {
-
-/// Whether `path` names an STL file (by its extension, in any case).
-bool IsStlPath(const std::filesystem::path& path);
 
 /// The triangles of the STL file at `path`, each vertex scaled by `scale`, each face flat (its normal
 /// from its winding, as TriangleMesh makes them; the file's normals are not trusted). nullopt with

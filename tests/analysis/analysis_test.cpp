@@ -39,8 +39,15 @@ struct StandingTrial {
   Eigen::Vector2d com_xy;
 };
 
-StandingTrial MakeStandingTrial(std::size_t n, double dt) {
+// `wrench_sign` -1 writes the sensors the other way (iDynTree's parent_to_child): the model's
+// sensors say so and the logged wrenches are the opposite ones.
+StandingTrial MakeStandingTrial(std::size_t n, double dt, double wrench_sign = 1.0) {
   std::shared_ptr<const RobotModel> model = LoadZmpbot();
+  if (wrench_sign != 1.0) {
+    auto reversed = std::make_shared<RobotModel>(*model);
+    for (Sensor& sensor : reversed->sensors) sensor.wrench_sign = wrench_sign;
+    model = reversed;
+  }
   KinematicsData data = MakeKinematicsData(*model);
   const RigidTransform X_WB = DefaultBasePose(*model);
   const std::vector<double> q(static_cast<std::size_t>(model->nq()), 0.0);
@@ -74,9 +81,9 @@ StandingTrial MakeStandingTrial(std::size_t n, double dt) {
     const Eigen::Vector3d F_W = F_floor + weight;
     const Eigen::Vector3d M_W = (c_W - X_WS.p).cross(F_floor) + (p_Wplate - X_WS.p).cross(weight);
     builder.AddChannel(MakeChannel(Role::kFootForce, sensors[f]->name, {"x", "y", "z"},
-                                   (X_WS.R.transpose() * F_W).replicate(1, static_cast<Eigen::Index>(n))));
+                                   (wrench_sign * (X_WS.R.transpose() * F_W)).replicate(1, static_cast<Eigen::Index>(n))));
     builder.AddChannel(MakeChannel(Role::kFootMoment, sensors[f]->name, {"x", "y", "z"},
-                                   (X_WS.R.transpose() * M_W).replicate(1, static_cast<Eigen::Index>(n))));
+                                   (wrench_sign * (X_WS.R.transpose() * M_W)).replicate(1, static_cast<Eigen::Index>(n))));
   }
   CollectingSink sink;
   std::optional<Trial> trial = builder.Build(sink);
@@ -115,6 +122,31 @@ TEST(AnalysisTest, AStandingRobotHasEveryZmpAtItsCoMProjection) {
   }
   for (const SanityCheck& check : analysis->sanity) EXPECT_TRUE(check.passed) << check.name << ": " << check.detail;
   EXPECT_NEAR(analysis->sanity[0].value, 1.0, 1e-9);  // ΣF_z = m g
+}
+
+TEST(AnalysisTest, SensorsReadingTheOppositeWrenchGiveTheSameZmps) {
+  const StandingTrial direct = MakeStandingTrial(100, 0.01);
+  const StandingTrial reversed = MakeStandingTrial(100, 0.01, -1.0);
+  for (const bool lowpass : {false, true}) {
+    AnalysisOptions options;
+    options.wrench_lowpass.enabled = lowpass;
+    CollectingSink sink;
+    const std::optional<ZmpAnalysis> a = Analyze(direct.trial, options, sink, "direct");
+    const std::optional<ZmpAnalysis> b = Analyze(reversed.trial, options, sink, "reversed");
+    ASSERT_TRUE(a && b);
+    for (const char* name : {"zmp_actual", "zmp_actual_eq8"}) {
+      const ZmpSeries* sa = a->FindZmp(name);
+      const ZmpSeries* sb = b->FindZmp(name);
+      ASSERT_TRUE(sa && sb) << name;
+      ASSERT_EQ(sb->undefined, 0u) << name;
+      for (Eigen::Index k = 0; k < sa->p.cols(); ++k) {
+        ASSERT_NEAR(sb->p(0, k), reversed.com_xy.x(), 1e-9) << name << " at " << k;
+        ASSERT_EQ(sa->p.col(k), sb->p.col(k)) << name << " at " << k;
+      }
+    }
+    ASSERT_EQ(b->feet.size(), 2u);
+    EXPECT_GT(b->feet[0].fz[0], 0.0);  // the floor pushes up, whichever way the sensor reads
+  }
 }
 
 TEST(AnalysisTest, WithoutCompensationThePlatesWeightIsMissing) {

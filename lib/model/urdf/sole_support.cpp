@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "model/urdf/xml_support.h"
 #include "zmpkit/model/sole_geometry.h"
@@ -97,9 +98,11 @@ bool IsAncestor(const RobotModel& model, int ancestor, int link) {
   return false;
 }
 
-bool LegHasSole(const RobotModel& model, int link) {
-  return std::any_of(model.soles.begin(), model.soles.end(), [&](const Sole& sole) {
-    return sole.link == link || IsAncestor(model, sole.link, link) || IsAncestor(model, link, sole.link);
+// A sole the caller will supply lands on this foot's leg.
+bool SuppliedOnLeg(const RobotModel& model, const ModelLoadOptions& options, int foot) {
+  return std::any_of(options.supplied_soles.begin(), options.supplied_soles.end(), [&](const SuppliedSole& s) {
+    const int link = model.FindLink(s.link);
+    return link >= 0 && (link == foot || IsAncestor(model, link, foot) || IsAncestor(model, foot, link));
   });
 }
 
@@ -187,20 +190,58 @@ void AddSolesFromBoxes(const ModelLoadOptions& options, const std::string& path_
         break;
       }
     }
+    std::vector<std::string> why;
+    for (int link = foot; !sole && link >= 0; link = model.links[link].parent) {
+      const Link& l = model.links[link];
+      if (link != foot && (!options.foot_links.empty() || !LooksLikeFoot(l.name))) break;
+      sole = SoleFromMeshFootprint(link, l, why);
+    }
     if (sole) {
       model.soles.push_back(std::move(*sole));
-    } else {
+    } else if (!SuppliedOnLeg(model, options, foot)) {
       sink.Report({Severity::kWarning, path_text, model.links[foot].joint.source_line, 0,
                    model.links[foot].name,
-                   fmt::format("no sole for foot link '{}': no rsdf planar surface names it and it has "
-                               "no box aligned with its frame",
-                               model.links[foot].name)});
+                   fmt::format("no sole for foot link '{}': no rsdf planar surface names it, no sole frame is "
+                               "fixed to it, and it has no box aligned with its frame and no readable mesh{}; give "
+                               "one in an rsdf file (--sole-file) or the trial manifest's soles:",
+                               model.links[foot].name,
+                               why.empty() ? std::string() : fmt::format(" ({})", fmt::join(why, "; ")))});
     }
   }
   if (feet.empty() && model.soles.empty()) {
     sink.Note(path_text, 0, 0, "no link looks like a foot (no name holds 'foot', 'ankle' or 'sole'): "
                                "the model has no soles");
   }
+}
+
+}  // namespace zmpkit::model_internal
+
+namespace zmpkit::model_internal {
+
+std::vector<NamedFrame> FramesOfMasslessLinks(const RobotModel& model) {
+  std::vector<NamedFrame> frames;
+  const auto is_frame = [&](int i) {
+    const Link& l = model.links[static_cast<std::size_t>(i)];
+    return l.parent >= 0 && l.mass == 0.0 && l.visuals.empty() && l.collisions.empty() &&
+           l.joint.type == JointType::kFixed;
+  };
+  for (int i = 0; i < static_cast<int>(model.links.size()); ++i) {
+    if (!is_frame(i)) continue;
+    NamedFrame frame;
+    frame.name = model.links[static_cast<std::size_t>(i)].name;
+    frame.line = model.links[static_cast<std::size_t>(i)].joint.source_line;
+    int link = i;
+    RigidTransform X_LF;  // the frame in `link`
+    while (is_frame(link)) {
+      const Link& l = model.links[static_cast<std::size_t>(link)];
+      X_LF = l.joint.X_PJ * X_LF;
+      link = l.parent;
+    }
+    frame.link = link;
+    frame.X_LF = X_LF;
+    frames.push_back(std::move(frame));
+  }
+  return frames;
 }
 
 }  // namespace zmpkit::model_internal

@@ -1,7 +1,8 @@
 #pragma once
 // Internal: finding soles for the URDF and MJCF loaders. rsdf sidecar files (the mc_rtc /
-// jvrc_description format) name planar surfaces on links; failing those, a foot link's lowest
-// axis-aligned box gives the sole (SoleFromLowestBox).
+// jvrc_description format) name planar surfaces on links; failing those, a named sole frame
+// (sole_sources.h), then a foot link's lowest axis-aligned box (SoleFromLowestBox), then the
+// footprint of its meshes gives the sole.
 
 #include <filesystem>
 #include <string>
@@ -12,6 +13,7 @@
 #include "zmpkit/core/frames.h"
 #include "zmpkit/model/loader.h"
 #include "zmpkit/model/robot_model.h"
+#include "zmpkit/model/sole_sources.h"
 
 namespace zmpkit::model_internal {
 
@@ -53,9 +55,15 @@ void AddSolesFromSurfaces(const std::vector<PlanarSurface>& surfaces, const Mode
 
 /// For every foot link (FindFootLinks) whose leg has no sole yet (no sole on the link, its
 /// ancestors or descendants): the lowest box of its collision shapes, else of its visual shapes,
-/// trying the link and then its foot-looking ancestors. A warning names feet left without a
-/// sole.
+/// else the footprint of its meshes (SoleFromMeshFootprint), trying the link and then its
+/// foot-looking ancestors. A warning names feet left without a sole, unless a sole in
+/// options.supplied_soles is on their leg.
 void AddSolesFromBoxes(const ModelLoadOptions& options, const std::string& path_text,
                        RobotModel& model, DiagnosticSink& sink);
+
+/// The frames a URDF names: every link without <inertial>, <visual> or <collision> hung on fixed
+/// joints, placed in the first link up its chain that has any (or moves), with the line of its
+/// joint. For AddSolesFromNamedFrames (sole_sources.h).
+std::vector<NamedFrame> FramesOfMasslessLinks(const RobotModel& model);
 
 }  // namespace zmpkit::model_internal

@@ -11,6 +11,7 @@
 
 #include "zmpkit/core/diagnostics.h"
 #include "zmpkit/model/robot_model.h"
+#include "zmpkit/model/sole_sources.h"
 
 namespace zmpkit {
 
@@ -25,6 +26,9 @@ struct ModelLoadOptions {
   /// Link names of the feet whose soles are derived when no sole file names them. Empty: links
   /// whose names look like ankles or feet and that end a leg chain.
   std::vector<std::string> foot_links;
+  /// Soles the caller puts on the model after loading (a trial manifest's `soles:`): the feet they
+  /// cover get no "no sole" warning at load, since the trial's model will have them.
+  std::vector<SuppliedSole> supplied_soles;
 };
 
 /// Sniffs the format of a model file; nullopt (with an error to `sink`) when it is none of them.

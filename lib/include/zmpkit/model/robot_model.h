@@ -84,6 +84,11 @@ struct Sensor {
   int id{-1};    ///< the file's sensor id (VRML sensorId), -1 if none
   int link{-1};  ///< the link the sensor is mounted on
   RigidTransform X_LS;  ///< the sensor frame in the link frame
+  /// kForceTorque: which way the readings point. +1 (zmpkit's and OpenHRP's convention): the
+  /// wrench the side of the sensor away from the root (the foot, and the floor through it)
+  /// applies on the side towards the root, in S about S's origin (iDynTree's and Gazebo's
+  /// `child_to_parent`). -1: the opposite (`parent_to_child`); the analysis negates the readings.
+  double wrench_sign{1.0};
 };
 
 std::string_view ToString(Sensor::Type type);
