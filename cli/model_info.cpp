@@ -94,7 +94,8 @@ nlohmann::json ModelJson(const RobotModel& model, ModelFormat format, const Mode
                        {"type", ToString(sensor.type)},
                        {"id", sensor.id},
                        {"link", LinkName(model, sensor.link)},
-                       {"pose", PoseJson(sensor.X_LS)}});
+                       {"pose", PoseJson(sensor.X_LS)},
+                       {"wrench_sign", sensor.wrench_sign}});
   }
   nlohmann::json soles = nlohmann::json::array();
   for (const Sole& sole : model.soles) {
@@ -144,8 +145,10 @@ void PrintModelText(const RobotModel& model, ModelFormat format, const ModelFact
   }
   fmt::print("\nsensors ({}; pose in the parent link: translation [m], rpy [rad])\n", model.sensors.size());
   for (const Sensor& sensor : model.sensors) {
-    fmt::print("  {:<14} {:<14} id {:<3} link {:<20} at {} rpy {}\n", sensor.name, ToString(sensor.type), sensor.id,
-               LinkName(model, sensor.link), Vec3Text(sensor.X_LS.p), Vec3Text(RotationToRpy(sensor.X_LS.R)));
+    // A sensor reading the opposite wrench (iDynTree's parent_to_child) says so: the analysis negates it.
+    fmt::print("  {:<14} {:<14} id {:<3} link {:<20} at {} rpy {}{}\n", sensor.name, ToString(sensor.type), sensor.id,
+               LinkName(model, sensor.link), Vec3Text(sensor.X_LS.p), Vec3Text(RotationToRpy(sensor.X_LS.R)),
+               sensor.wrench_sign < 0.0 ? " (reads parent_to_child: negated)" : "");
   }
   fmt::print("\nsoles ({}; polygon in the sole frame [m])\n", model.soles.size());
   for (const Sole& sole : model.soles) {

@@ -121,7 +121,10 @@ std::string CheckModelInvariants(const RobotModel& model) {
   }
   for (const Sole& sole : model.soles) {
     if (sole.link < 0 || sole.link >= n) return fmt::format("sole '{}' is on no link", sole.name);
-    if (sole.polygon_F.size() < 3) return fmt::format("sole '{}' has fewer than 3 vertices", sole.name);
+    // No polygon at all is a sole frame whose polygon is unknown (sole_sources.h); 1 or 2 vertices is a bug.
+    if (!sole.polygon_F.empty() && sole.polygon_F.size() < 3) {
+      return fmt::format("sole '{}' has 1 or 2 vertices", sole.name);
+    }
   }
   return {};
 }

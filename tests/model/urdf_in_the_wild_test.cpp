@@ -136,11 +136,11 @@ TEST_F(WildBiped, AnUndefinedMaterialIsGreyWithANoteAndNoUrdfdomWarning) {
 TEST_F(WildBiped, GazeboAndTransmissionBlocksAreCountedInOneNote) {
   const Diagnostic* note = FindDiagnostic(sink_, Severity::kNote, "extension elements ignored");
   ASSERT_NE(note, nullptr) << AllDiagnostics(sink_);
-  EXPECT_NE(note->message.find("2 <gazebo> (first at line " + std::to_string(LineOf(path_, "<gazebo")) + ")"),
+  EXPECT_NE(note->message.find("2 <gazebo> (first at line " + std::to_string(LineOf(path_, "<gazebo reference")) + ")"),
             std::string::npos)
       << note->message;
   EXPECT_NE(note->message.find("1 <transmission>"), std::string::npos) << note->message;
-  EXPECT_EQ(note->line, LineOf(path_, "<gazebo"));
+  EXPECT_EQ(note->line, LineOf(path_, "<gazebo reference"));
 }
 
 TEST_F(WildBiped, SensorsOnAJointAndOnALink) {
@@ -199,7 +199,8 @@ TEST(UrdfInTheWild, TheStlReaderGivesTheScriptsCorners) {
 std::string ConventionUrdf(const std::string& sensor) {
   return R"(<robot name="conventions">
   <link name="shank"><inertial><mass value="2"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
-  <link name="foot"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <link name="foot"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+    <collision><origin xyz="0 0 0.05"/><geometry><box size="0.2 0.1 0.02"/></geometry></collision></link>
   <joint name="ankle_ft" type="fixed">
     <origin xyz="0.01 0.02 -0.4" rpy="3.14159265358979 0 0.3"/>
     <parent link="shank"/><child link="foot"/>
@@ -341,8 +342,11 @@ TEST(UrdfInTheWild, AFootWithoutSoleIsWarnedAboutUnlessTheCallerSuppliesOne) {
   <link name="l_foot"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
   <joint name="l_ankle" type="revolute"><parent link="pelvis"/><child link="l_foot"/><axis xyz="0 1 0"/>
     <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <link name="r_foot"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="r_ankle" type="revolute"><origin xyz="0 -0.1 -0.5"/><parent link="pelvis"/><child link="r_foot"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
   <link name="r_sole"/>
-  <joint name="r_sole_joint" type="fixed"><origin xyz="0 -0.1 -0.5"/><parent link="pelvis"/><child link="r_sole"/></joint>
+  <joint name="r_sole_joint" type="fixed"><origin xyz="0.01 0 -0.05"/><parent link="r_foot"/><child link="r_sole"/></joint>
 </robot>)";
   const auto path = dir.Write("bare.urdf", text);
   {
@@ -350,16 +354,17 @@ TEST(UrdfInTheWild, AFootWithoutSoleIsWarnedAboutUnlessTheCallerSuppliesOne) {
     const auto model = LoadUrdfModel(path, {}, sink);
     ASSERT_TRUE(model) << AllDiagnostics(sink);
     EXPECT_NE(FindDiagnostic(sink, Severity::kWarning, "no sole for foot link 'l_foot'"), nullptr) << AllDiagnostics(sink);
-    const Diagnostic* frame = FindDiagnostic(sink, Severity::kWarning, "sole frame 'r_sole' on link 'pelvis' has no polygon");
+    const Diagnostic* frame = FindDiagnostic(sink, Severity::kWarning, "sole frame 'r_sole' on link 'r_foot' has no polygon");
     ASSERT_NE(frame, nullptr) << AllDiagnostics(sink);
     EXPECT_EQ(frame->line, LineOf(path, "<joint name=\"r_sole_joint\""));
     ASSERT_EQ(model->soles.size(), 1u);
     EXPECT_TRUE(model->soles[0].polygon_F.empty());
-    EXPECT_TRUE(model->soles[0].X_LF.p.isApprox(Eigen::Vector3d(0, -0.1, -0.5)));
+    EXPECT_EQ(model->soles[0].link, model->FindLink("r_foot"));
+    EXPECT_TRUE(model->soles[0].X_LF.p.isApprox(Eigen::Vector3d(0.01, 0, -0.05)));
   }
   {
     ModelLoadOptions options;
-    options.supplied_soles = {{"left", "l_foot", true}, {"r_sole", "pelvis", true}};
+    options.supplied_soles = {{"left", "l_foot", true}, {"r_sole", "r_foot", true}};
     CollectingSink sink;
     const auto model = LoadUrdfModel(path, options, sink);
     ASSERT_TRUE(model) << AllDiagnostics(sink);

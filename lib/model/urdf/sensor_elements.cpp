@@ -135,9 +135,10 @@ void AddUrdfSensors(const XMLElement* robot, RobotModel& model, XmlReport& repor
       report.Error(element, "", "<sensor> has no 'name' attribute; expected the sensor's name");
       continue;
     }
-    for (const std::string_view suffix : {"_SENSOR", "_sensor"}) {
-      if (name.size() > suffix.size() && name.ends_with(suffix)) name.resize(name.size() - suffix.size());
-    }
+    // JVRC-1's "lfsensor_SENSOR" is the lfsensor of its logs; iDynTree's "l_foot_ft_sensor" keeps
+    // its whole name, as its logs do.
+    constexpr std::string_view kSuffix = "_SENSOR";
+    if (name.size() > kSuffix.size() && name.ends_with(kSuffix)) name.resize(name.size() - kSuffix.size());
     const XMLElement* parent = element->FirstChildElement("parent");
     const char* link_name = parent != nullptr ? parent->Attribute("link") : nullptr;
     const char* joint_name = parent != nullptr ? parent->Attribute("joint") : nullptr;

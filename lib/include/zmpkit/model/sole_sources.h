@@ -14,6 +14,7 @@
 /// in the frame's xy plane). A named frame without any keeps an empty polygon (a trial manifest's
 /// `soles:` can give it) and a warning says what to add.
 
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
