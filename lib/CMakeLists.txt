@@ -47,6 +47,7 @@ target_sources(zmpkit_core PRIVATE
   model/mjcf/documents.cpp
   model/mjcf/geometry.cpp
   model/urdf/console_capture.cpp
+  model/urdf/sensor_elements.cpp
   model/urdf/sole_support.cpp
   model/urdf/xml_support.cpp
   # model/: Choreonoid .body (yaml-cpp, linked by io/)
@@ -59,6 +60,10 @@ target_sources(zmpkit_core PRIVATE
   # model/: SDFormat (libsdformat)
   model/sdf_loader.cpp
   model/sdf/console_capture.cpp
+  # model/: mesh files (STL, COLLADA) and soles from frames and shapes, for every loader
+  model/mesh_file_stl.cpp
+  model/mesh_file_collada.cpp
+  model/sole_sources.cpp
 )
 
 target_include_directories(zmpkit_core PUBLIC

@@ -32,21 +32,23 @@ ZmpSeries PointChannel(const Channel& channel) {
   return s;
 }
 
-// A wrench channel as the CoP reads it: the logged one, or when the options ask for smoothing, a
-// zero-phase low-passed copy made in `smoothed`.
-const Channel& WrenchChannel(const Channel& logged, const std::vector<SecondOrderSection>& lowpass, Channel& smoothed) {
-  if (lowpass.empty()) return logged;
+// A wrench channel as the CoP reads it: the logged one, or when the options ask for smoothing or
+// the sensor reads the opposite wrench (Sensor::wrench_sign = -1, iDynTree's parent_to_child), a
+// zero-phase low-passed and/or negated copy made in `made`.
+const Channel& WrenchChannel(const Channel& logged, const std::vector<SecondOrderSection>& lowpass, double sign,
+                             Channel& made) {
+  if (lowpass.empty() && sign == 1.0) return logged;
   const std::size_t n = logged.series.size();
   Eigen::MatrixXd values(logged.series.components(), n);
   std::vector<double> row(n), smooth(n);
   for (std::size_t c = 0; c < logged.series.components(); ++c) {
     for (std::size_t k = 0; k < n; ++k) row[k] = logged.series.value(c, k);
-    FiltFilt(lowpass, row, smooth);
-    for (std::size_t k = 0; k < n; ++k) values(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(k)) = smooth[k];
+    if (!lowpass.empty()) FiltFilt(lowpass, row, smooth);
+    const std::vector<double>& source = lowpass.empty() ? row : smooth;
+    for (std::size_t k = 0; k < n; ++k) values(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(k)) = sign * source[k];
   }
-  smoothed = Channel{logged.key, logged.frame, logged.source,
-                     Series::FromValues(logged.series.component_names(), std::move(values))};
-  return smoothed;
+  made = Channel{logged.key, logged.frame, logged.source, Series::FromValues(logged.series.component_names(), std::move(values))};
+  return made;
 }
 
 // Warns of the feet whose side is a guess, and of two feet on one side (FindFeet decides them).
@@ -276,8 +278,10 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
       logged_moment = &sensor_moment;
     }
     Channel smoothed_force, smoothed_moment;
-    const Channel& force = WrenchChannel(*logged_force, wrench_lowpass, smoothed_force);
-    const Channel& moment = WrenchChannel(*logged_moment, wrench_lowpass, smoothed_moment);
+    // The sensor's sign convention (Sensor::wrench_sign) applies to its readings in whichever frame they
+    // were logged: a reading is negated as a whole, which commutes with the change of frame above.
+    const Channel& force = WrenchChannel(*logged_force, wrench_lowpass, sensor.wrench_sign, smoothed_force);
+    const Channel& moment = WrenchChannel(*logged_moment, wrench_lowpass, sensor.wrench_sign, smoothed_moment);
     foot.cop = ComputeFootCop(force, moment, foot.geometry, a.motion.foot_motion[f], actual_options);
     foot.fz.resize(n);
     for (std::size_t k = 0; k < n; ++k) foot.fz[k] = foot.cop.F_W(2, static_cast<Eigen::Index>(k));

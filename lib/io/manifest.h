@@ -70,6 +70,7 @@ struct ManifestPose {
   std::string name;
   std::string link;
   RigidTransform X_LS;
+  bool has_pose{false};  ///< translation, rotation or rpy given; else a sole keeps the model's frame
   std::vector<Eigen::Vector2d> polygon;  ///< soles only
   std::string side;  ///< "left", "right", or empty when the manifest does not say
   int line{0};
