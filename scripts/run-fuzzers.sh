@@ -14,8 +14,8 @@ build=${ZMPKIT_FUZZ_BUILD:-build-fuzz}
 formats=(hrpsys_seqplay hrpsys_datalogger delimited zmpkit_csv openhrp_log grxui_csv)
 # model-file targets (tests/fuzz/fuzz_model.cpp), seeded with tests/fuzz/seeds/model_<format>
 # and that format's hand-written models in tests/data/models/<folder>
-declare -A model_fixtures=([body]=body [lua]=rbdl_lua [mjcf]=mjcf)
-model_formats=(body lua mjcf)
+declare -A model_fixtures=([body]=body [lua]=rbdl_lua [mjcf]=mjcf [vrml]=vrml [urdf]=urdf)
+model_formats=(body lua mjcf vrml urdf)
 
 command -v clang++ >/dev/null || { echo "fuzz: clang++ not found (scripts/setup.sh installs clang)" >&2; exit 1; }
 CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

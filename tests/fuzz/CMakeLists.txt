@@ -34,7 +34,9 @@ target_compile_definitions(zmpkit_core PRIVATE ZMPKIT_LUA_INSTRUCTION_LIMIT=1000
 set(zmpkit_model_fuzzers
   "body|robot.body"
   "lua|model.lua"
-  "mjcf|model.xml")
+  "mjcf|model.xml"
+  "vrml|robot.wrl"
+  "urdf|robot.urdf")
 foreach(entry IN LISTS zmpkit_model_fuzzers)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 format)
