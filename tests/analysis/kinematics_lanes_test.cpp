@@ -71,7 +71,7 @@ RobotModel RandomModel(std::mt19937& rng, int links, bool free_root) {
   for (int f = 0; f < 2; ++f) {
     const int link = static_cast<int>(model.links.size()) - 1 - f;
     model.sensors.push_back({"s" + std::to_string(f), Sensor::Type::kForceTorque, -1, link,
-                             {RpyToRotation(u(rng), u(rng), u(rng)), {u(rng), u(rng), u(rng)}}});
+                             {RpyToRotation(u(rng), u(rng), u(rng)), {u(rng), u(rng), u(rng)}}, "", ""});
   }
   return model;
 }

@@ -22,10 +22,10 @@ TEST(SolePolygonsInWorld, FollowTheSolePoseOfTheScalarKinematics) {
     RobotModel model = testing::RandomTree(rng, 8);
     const int link = 6;
     model.sensors.push_back({"s", Sensor::Type::kForceTorque, -1, link,
-                             {RpyToRotation(u(rng), u(rng), u(rng)), {u(rng), u(rng), u(rng)}}});
+                             {RpyToRotation(u(rng), u(rng), u(rng)), {u(rng), u(rng), u(rng)}}, "", ""});
     // Upright or turned over: a sole seen from below comes out clockwise and is reordered.
     model.soles.push_back({"sole", link, {RpyToRotation(u(rng), u(rng), u(rng)), {u(rng), u(rng), u(rng)}},
-                           {{-0.1, -0.05}, {0.12, -0.05}, {0.12, 0.06}, {-0.1, 0.06}}, "test"});
+                           {{-0.1, -0.05}, {0.12, -0.05}, {0.12, 0.06}, {-0.1, 0.06}}, "test", "", ""});
     FootGeometry foot;
     foot.sensor_index = 0;
     foot.sole_index = 0;

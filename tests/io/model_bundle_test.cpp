@@ -115,6 +115,8 @@ TEST(ModelBundle, MjcfMeshFilesUnderTheCompilersMeshdirAreCopied) {
     stl.write(reinterpret_cast<const char*>(&attributes), 2);
   }
   stl.close();
+  // The leg's mass properties are explicit: zmpkit's MJCF reader computes the inertia of primitive
+  // geoms only, and asks for an <inertial> where a mesh geom would have to give it.
   std::ofstream(dir / "robot/one.xml") << R"(<mujoco model="one">
   <compiler meshdir="assets"/>
   <asset><mesh name="foot" file="foot.stl" scale="0.001 0.001 0.001"/></asset>
@@ -124,7 +126,8 @@ TEST(ModelBundle, MjcfMeshFilesUnderTheCompilersMeshdirAreCopied) {
       <geom type="box" size="0.1 0.1 0.1" mass="2"/>
       <body name="leg" pos="0 0 -0.2">
         <joint name="hip" type="hinge" axis="0 1 0"/>
-        <geom type="mesh" mesh="foot" mass="1"/>
+        <inertial pos="0 0 -0.05" mass="1" diaginertia="0.01 0.01 0.01"/>
+        <geom type="mesh" mesh="foot"/>
       </body>
     </body>
   </worldbody>

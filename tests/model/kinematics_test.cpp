@@ -203,8 +203,8 @@ TEST(KinematicsTest, VelocitiesAreTheDerivativesOfPoses) {
 
 TEST(KinematicsTest, SensorAndSolePosesFollowTheirLink) {
   RobotModel model = TwoLinkChain();
-  model.sensors.push_back({"fs", Sensor::Type::kForceTorque, 0, 2, RigidTransform::FromTranslation({kL2, 0, -0.05})});
-  model.soles.push_back({"sole", 2, RigidTransform::FromTranslation({kL2, 0, -0.1}), {{-0.1, -0.05}, {0.1, -0.05}, {0.1, 0.05}}, "test"});
+  model.sensors.push_back({"fs", Sensor::Type::kForceTorque, 0, 2, RigidTransform::FromTranslation({kL2, 0, -0.05}), "", ""});
+  model.soles.push_back({"sole", 2, RigidTransform::FromTranslation({kL2, 0, -0.1}), {{-0.1, -0.05}, {0.1, -0.05}, {0.1, 0.05}}, "test", "", ""});
   KinematicsData data = MakeKinematicsData(model);
   const std::vector<double> q{kPi / 2, 0};
   CalcForwardKinematics(model, {}, q, data);
