@@ -410,7 +410,7 @@ TEST(SanityChecks, ABasePoseThatJumpsFires) {
 
 TEST(SanityChecks, AReferenceZmpOutsideTheSupportForMuchOfTheStanceFires) {
   const StandingTrial standing = MakeStandingTrial(300, 0.01);
-  const SanityCheck& pass = Check(AnalyzeOrFail(standing.trial), "reference_zmp_in_support");
+  const SanityCheck pass = Check(AnalyzeOrFail(standing.trial), "reference_zmp_in_support");  // a copy: the analysis is a temporary
   EXPECT_TRUE(pass.passed);
   EXPECT_EQ(pass.value, 0.0);
   // The base swaying 2 cm at 3 Hz: the CoM's acceleration (0.7 g, no jump) swings the reference ZMP
@@ -426,12 +426,12 @@ TEST(SanityChecks, AReferenceZmpOutsideTheSupportForMuchOfTheStanceFires) {
 
 TEST(SanityChecks, SolesFarFromTheZmpPlaneFire) {
   const StandingTrial standing = MakeStandingTrial(100, 0.01);
-  const SanityCheck& pass = Check(AnalyzeOrFail(standing.trial), "sole_on_plane:lfsensor");
+  const SanityCheck pass = Check(AnalyzeOrFail(standing.trial), "sole_on_plane:lfsensor");  // a copy: the analysis is a temporary
   EXPECT_TRUE(pass.passed);
   EXPECT_LT(pass.value, 1e-9);
   AnalysisOptions options;
   options.plane_z_m = 0.1;
-  const SanityCheck& fire = Check(AnalyzeOrFail(standing.trial, options), "sole_on_plane:lfsensor");
+  const SanityCheck fire = Check(AnalyzeOrFail(standing.trial, options), "sole_on_plane:lfsensor");  // a copy: the analysis is a temporary
   EXPECT_FALSE(fire.passed);
   EXPECT_NEAR(fire.value, 0.1, 1e-9);
 }
