@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include "support/diagnostics_text.h"
 #include "support/test_paths.h"
 #include "zmpkit/model/loader.h"
 
@@ -20,31 +21,12 @@ namespace zmpkit {
 namespace {
 
 using ::zmpkit::testing::TestData;
+using ::zmpkit::testing::AllDiagnostics;
+using ::zmpkit::testing::HasDiagnostic;
+using ::zmpkit::testing::LineOf;
 
 constexpr double kTol = 1e-12;
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-int LineOf(const std::filesystem::path& path, const std::string& marker) {
-  std::ifstream in(path);
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    if (line.find(marker) != std::string::npos) return n;
-  }
-  return 0;
-}
-
-std::string AllDiagnostics(const CollectingSink& sink) {
-  std::string text;
-  for (const Diagnostic& d : sink.diagnostics()) text += Format(d) + "\n";
-  return text;
-}
-
-bool HasDiagnostic(const CollectingSink& sink, Severity severity, const std::string& fragment) {
-  for (const Diagnostic& d : sink.diagnostics()) {
-    if (d.severity == severity && d.message.find(fragment) != std::string::npos) return true;
-  }
-  return false;
-}
 
 struct MjModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }

@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 #include <lua.hpp>
 
+#include "support/diagnostics_text.h"
 #include "support/test_paths.h"
 #include "zmpkit/model/kinematics.h"
 #include "zmpkit/model/loader.h"
@@ -26,30 +27,11 @@ namespace zmpkit {
 namespace {
 
 using ::zmpkit::testing::TestData;
+using ::zmpkit::testing::AllDiagnostics;
+using ::zmpkit::testing::FindDiagnostic;
+using ::zmpkit::testing::LineOf;
 
 constexpr double kTol = 1e-12;
-
-std::string AllDiagnostics(const CollectingSink& sink) {
-  std::string text;
-  for (const Diagnostic& d : sink.diagnostics()) text += Format(d) + "\n";
-  return text;
-}
-
-const Diagnostic* FindDiagnostic(const CollectingSink& sink, Severity severity, const std::string& fragment) {
-  for (const Diagnostic& d : sink.diagnostics()) {
-    if (d.severity == severity && d.message.find(fragment) != std::string::npos) return &d;
-  }
-  return nullptr;
-}
-
-int LineOf(const std::filesystem::path& path, const std::string& marker) {
-  std::ifstream in(path);
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    if (line.find(marker) != std::string::npos) return n;
-  }
-  return 0;
-}
 
 // Plain rigid motions, written out here rather than taken from zmpkit.
 Eigen::Matrix3d Rot(int axis, double angle) {

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/diagnostics_text.h"
 #include "support/test_paths.h"
 #include "zmpkit/analysis/actual_zmp.h"
 #include "zmpkit/model/kinematics.h"
@@ -22,40 +23,15 @@ namespace zmpkit {
 namespace {
 
 using ::zmpkit::testing::TestData;
-
-std::string AllDiagnostics(const CollectingSink& sink) {
-  std::string text;
-  for (const Diagnostic& d : sink.diagnostics()) text += Format(d) + "\n";
-  return text;
-}
-
-const Diagnostic* FindDiagnostic(const CollectingSink& sink, Severity severity, const std::string& fragment) {
-  for (const Diagnostic& d : sink.diagnostics()) {
-    if (d.severity == severity && d.message.find(fragment) != std::string::npos) return &d;
-  }
-  return nullptr;
-}
+using ::zmpkit::testing::AllDiagnostics;
+using ::zmpkit::testing::FindDiagnostic;
+using ::zmpkit::testing::LineOf;
+using ::zmpkit::testing::ReadText;
 
 std::size_t Count(const CollectingSink& sink, Severity severity, const std::string& fragment) {
   std::size_t n = 0;
   for (const Diagnostic& d : sink.diagnostics()) n += d.severity == severity && d.message.find(fragment) != std::string::npos;
   return n;
-}
-
-int LineOf(const std::filesystem::path& path, const std::string& marker, int nth = 1) {
-  std::ifstream in(path);
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    if (line.find(marker) != std::string::npos && --nth == 0) return n;
-  }
-  return 0;
-}
-
-std::string ReadText(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 void ExpectRectangle(const Sole& sole, double x0, double x1, double y0, double y1, double tol) {

@@ -11,6 +11,7 @@
 #include <console_bridge/console.h>
 #include <gtest/gtest.h>
 
+#include "support/diagnostics_text.h"
 #include "support/test_paths.h"
 #include "zmpkit/model/loader.h"
 
@@ -18,38 +19,12 @@ namespace zmpkit {
 namespace {
 
 using ::zmpkit::testing::TestData;
+using ::zmpkit::testing::AllDiagnostics;
+using ::zmpkit::testing::HasDiagnostic;
+using ::zmpkit::testing::LineOf;
+using ::zmpkit::testing::ReadText;
 
 constexpr double kTol = 1e-12;
-
-std::string ReadText(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// 1-based line of the first line holding `marker`, or 0.
-int LineOf(const std::filesystem::path& path, const std::string& marker) {
-  std::ifstream in(path);
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    if (line.find(marker) != std::string::npos) return n;
-  }
-  return 0;
-}
-
-std::string AllDiagnostics(const CollectingSink& sink) {
-  std::string text;
-  for (const Diagnostic& d : sink.diagnostics()) text += Format(d) + "\n";
-  return text;
-}
-
-bool HasDiagnostic(const CollectingSink& sink, Severity severity, const std::string& fragment) {
-  for (const Diagnostic& d : sink.diagnostics()) {
-    if (d.severity == severity && d.message.find(fragment) != std::string::npos) return true;
-  }
-  return false;
-}
 
 // Values of every `attribute="..."` after each `<element` in a URDF text.
 std::vector<std::string> AttributeValues(const std::string& text, const std::string& element,
