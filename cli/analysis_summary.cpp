@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "zmpkit/analysis/analysis_lookup.h"
+
 namespace zmpkit::cli {
 namespace {
 
@@ -14,20 +16,6 @@ constexpr int kLabelWidth = 26;  // "outside support polygon:" and its value col
 
 std::string Line(std::string_view label, const std::string& value) {
   return fmt::format("  {:<{}}{}\n", fmt::format("{}:", label), kLabelWidth, value);
-}
-
-const Comparison* FindOverall(const ZmpAnalysis& a, std::string_view name_a, std::string_view name_b) {
-  for (const Comparison& c : a.comparisons) {
-    if (c.a == name_a && c.b == name_b && c.scope == "all") return &c;
-  }
-  return nullptr;
-}
-
-const std::vector<double>* FindMargin(const ZmpAnalysis& a, std::string_view name) {
-  for (const auto& [series, margin] : a.margins) {
-    if (series == name) return &margin;
-  }
-  return nullptr;
 }
 
 // "RMS 1.23 mm, max 4.56 mm (zmp_actual vs true_cop, 3998 samples)": the planar distance's RMS and
@@ -47,13 +35,13 @@ double Percent(std::size_t part, std::size_t whole) {
 std::string TruthLine(const ZmpAnalysis& a) {
   if (a.feet.empty()) return "no actual ZMP (the trial has no foot force sensors)";
   if (!a.has_true_cop) return "no ground truth in this trial (a true_cop channel, as simulators log)";
-  const Comparison* c = FindOverall(a, "zmp_actual", "true_cop");
+  const Comparison* c = FindOverallComparison(a, "zmp_actual", "true_cop");
   return c ? Distance(*c) : "not compared";
 }
 
 std::string ReferenceLine(const ZmpAnalysis& a) {
   if (a.feet.empty()) return "no actual ZMP to compare with (no foot force sensors)";
-  const Comparison* c = FindOverall(a, "zmp_full", "zmp_actual");
+  const Comparison* c = FindOverallComparison(a, "zmp_full", "zmp_actual");
   return c ? Distance(*c) : "not compared";
 }
 

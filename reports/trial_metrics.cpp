@@ -3,22 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "zmpkit/analysis/analysis_lookup.h"
+
 namespace zmpkit::reports {
 namespace {
-
-const Comparison* FindComparison(const ZmpAnalysis& a, std::string_view name_a, std::string_view name_b) {
-  for (const Comparison& c : a.comparisons) {
-    if (c.a == name_a && c.b == name_b && c.scope == "all") return &c;
-  }
-  return nullptr;
-}
-
-const std::vector<double>* FindMargin(const ZmpAnalysis& a, std::string_view name) {
-  for (const auto& [series, margin] : a.margins) {
-    if (series == name) return &margin;
-  }
-  return nullptr;
-}
 
 // The value of row `row` of `p` at time t by linear interpolation on the uniform time base; NaN
 // outside the trial or when either neighbour is undefined (a masked sample stays masked).
@@ -37,7 +25,7 @@ TrialMetrics ComputeTrialMetrics(const ZmpAnalysis& a) {
   TrialMetrics m;
   if (!a.t.empty()) m.duration_s = a.t.back() - a.t.front();
   m.steps = static_cast<double>(a.steps.size());
-  if (const Comparison* c = FindComparison(a, "zmp_full", "zmp_actual")) {
+  if (const Comparison* c = FindOverallComparison(a, "zmp_full", "zmp_actual")) {
     m.rms_x_m = c->x.rms;
     m.rms_y_m = c->y.rms;
     m.max_x_m = c->x.max_abs;

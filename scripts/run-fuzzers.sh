@@ -30,13 +30,15 @@ run_target() {  # target, then its seed directories
   shift
   local corpus="$build/corpus/$target"  # grows across runs; the first directory is where libFuzzer writes
   mkdir -p "$corpus"
+  local seeds=()  # the seed folders that exist (a format's fixtures may be its only seeds)
+  for dir in "$@"; do [ -d "$dir" ] && seeds+=("$dir"); done
   local log="$build/$target.log"
   echo "fuzz: $target for ${seconds}s"
   local status=0
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     "$build/tests/fuzz/$target" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" \
-    "$corpus" "$@" >"$log" 2>&1 || status=$?
+    "$corpus" "${seeds[@]}" >"$log" 2>&1 || status=$?
   grep -E '^(#[0-9]+ *DONE|stat::number_of_executed_units|stat::peak_rss_mb)' "$log" | tr '\n' ' ' || true
   echo
   if [ "$status" -ne 0 ]; then

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "support/diagnostics_text.h"
+#include "support/temp_dir.h"
 #include "support/test_paths.h"
 #include "zmpkit/analysis/actual_zmp.h"
 #include "zmpkit/model/kinematics.h"
@@ -47,27 +48,7 @@ void ExpectRectangle(const Sole& sole, double x0, double x1, double y0, double y
   EXPECT_NEAR(hi_y, y1, tol) << sole.name;
 }
 
-class TempDir {
- public:
-  TempDir() {
-    path_ = std::filesystem::temp_directory_path() /
-            ("zmpkit_urdf_wild_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  std::filesystem::path Write(const std::string& name, const std::string& text) const {
-    const std::filesystem::path file = path_ / name;
-    std::ofstream(file, std::ios::binary) << text;
-    return file;
-  }
-
- private:
-  std::filesystem::path path_;
-};
+using ::zmpkit::testing::TempDir;
 
 // ---- the hand-made biped ---------------------------------------------------------------------------
 

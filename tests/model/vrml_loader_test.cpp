@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/temp_dir.h"
 #include "support/test_paths.h"
 #include "zmpkit/core/diagnostics.h"
 #include "zmpkit/core/frames.h"
@@ -501,27 +502,7 @@ TEST(VrmlLoader, ErrorInAnInlinedFileNamesThatFile) {
 
 // ---- robustness: no input may crash the loader (CI runs this under ASan and UBSan) ----------
 
-class TempDir {
- public:
-  TempDir() {
-    path_ = std::filesystem::temp_directory_path() /
-            ("zmpkit_vrml_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-             "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  std::filesystem::path Write(const std::string& name, const std::string& text) const {
-    const std::filesystem::path file = path_ / name;
-    std::ofstream(file, std::ios::binary) << text;
-    return file;
-  }
-
- private:
-  std::filesystem::path path_;
-};
+using ::zmpkit::testing::TempDir;
 
 // A failed load reports at least one error and a successful one none; both with the file named.
 void ExpectConsistent(const Loaded& loaded, const std::string& what) {

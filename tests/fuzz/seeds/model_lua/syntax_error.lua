@@ -1,4 +1,0 @@
--- A syntax error on line 3.
-return {
-  frames = { { name = "a" parent = "ROOT" } },
-}
