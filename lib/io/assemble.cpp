@@ -97,10 +97,11 @@ Series Resample(std::span<const double> t_src, const Series& src, std::span<cons
   return out;
 }
 
-std::vector<double> PlanTimeBase(std::span<const double> t, const ImportOptions& options, TimeBaseChange& change,
-                                 std::string& note) {
+std::optional<std::vector<double>> PlanTimeBase(std::span<const double> t, const ImportOptions& options,
+                                                TimeBaseChange& change, std::string& note, std::string& error) {
   change = TimeBaseChange{};
   note.clear();
+  error.clear();
   const std::size_t n = t.size();
   change.samples_logged = n;
   change.samples = n;
@@ -159,8 +160,29 @@ std::vector<double> PlanTimeBase(std::span<const double> t, const ImportOptions&
                                   1e3 * worst, 1e3 * options.time_jitter_tolerance_s);
   }
   const double step = asked ? 1.0 / options.resample_hz : median;
+  // A grid far longer than the log (a clock that jumped, a rate asked far above the log's) would be
+  // mostly gap, or more memory than the machine has: refused with the numbers, never allocated.
+  const double span = t[n - 1] - t[0];
+  const double count_real = std::floor(span / step + 1e-9) + 1.0;
+  const double expected = static_cast<double>(n) * median / step;  // the log's own samples at this step
+  if (count_real > kMaxGridSamples || (count_real > kMinGridLimit && count_real > kMaxGridGrowth * expected)) {
+    std::size_t jump = 1;
+    for (std::size_t k = 2; k < n; ++k) {
+      if (t[k] - t[k - 1] > t[jump] - t[jump - 1]) jump = k;
+    }
+    error = fmt::format("time base: {}; a uniform grid at {:.6g} Hz over the {:.6g} s the stamps span would hold {:.0f} "
+                        "samples, {} (the largest step, {:.6g} s, follows stamp #{} of {}, t = {:.6g} s): a clock jump or a "
+                        "misread stamp? Fix the stamps, or split the log there",
+                        steps, 1.0 / step, span, count_real,
+                        count_real > kMaxGridSamples
+                            ? fmt::format("more than the {:.0f} allowed", kMaxGridSamples)
+                            : fmt::format("over {:.0f} times the {:.0f} the log holds at that step", kMaxGridGrowth,
+                                          expected),
+                        t[jump] - t[jump - 1], jump, n, t[jump - 1]);
+    return std::nullopt;
+  }
+  const auto count = static_cast<std::size_t>(count_real);
   // Grid stamps as t0 + k h, not summed, so that no rounding accumulates.
-  const auto count = static_cast<std::size_t>(std::floor((t[n - 1] - t[0]) / step + 1e-9)) + 1;
   std::vector<double> grid(count);
   for (std::size_t k = 0; k < count; ++k) grid[k] = t[0] + static_cast<double>(k) * step;
   const double max_step = options.gap_factor * median;
@@ -185,12 +207,18 @@ std::string ChannelLabel(const ChannelKey& key) {
   return label;
 }
 
-Assembled AssembleOnMaster(std::vector<Stream>& streams, std::size_t master, const ImportOptions& options,
-                           ImportReport& report) {
+std::optional<Assembled> AssembleOnMaster(std::vector<Stream>& streams, std::size_t master,
+                                          const ImportOptions& options, ImportReport& report, DiagnosticSink& sink) {
   Assembled out;
   Stream& lead = streams[master];
   std::string note;
-  out.time.t = PlanTimeBase(lead.t, options, report.time_base, note);
+  std::string error;
+  std::optional<std::vector<double>> time = PlanTimeBase(lead.t, options, report.time_base, note, error);
+  if (!time) {
+    sink.Error(lead.report.path, 0, 0, error);
+    return std::nullopt;
+  }
+  out.time.t = std::move(*time);
   const bool as_logged = note.empty();
   const bool shifted = report.time_base.method == "shifted";
   // The original stamps belong to the logged instants only.

@@ -9,10 +9,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "zmpkit/core/diagnostics.h"
 #include "zmpkit/core/series.h"
 #include "zmpkit/core/trial.h"
 #include "zmpkit/io/import_report.h"
@@ -61,14 +63,24 @@ struct Assembled {
   std::vector<Channel> channels;
 };
 /// options.gap_factor, resample_hz and time_jitter_tolerance_s shape the time base; what was done
-/// to it goes to report.time_base and a line in report.notes.
-Assembled AssembleOnMaster(std::vector<Stream>& streams, std::size_t master, const ImportOptions& options,
-                           ImportReport& report);
+/// to it goes to report.time_base and a line in report.notes. nullopt, with an error on the
+/// master's file, when the time base would have to be resampled onto a grid PlanTimeBase refuses.
+std::optional<Assembled> AssembleOnMaster(std::vector<Stream>& streams, std::size_t master,
+                                          const ImportOptions& options, ImportReport& report, DiagnosticSink& sink);
+
+/// A resampled grid may hold at most kMaxGridGrowth times the samples the log has at the grid's
+/// step (n x median step / grid step), unless it is shorter than kMinGridLimit, and never more
+/// than kMaxGridSamples: beyond that the stamps are mostly one gap (a clock jump) or the asked rate
+/// is absurd, and the grid would only hold masked samples or exhaust memory.
+inline constexpr double kMaxGridGrowth = 16.0;
+inline constexpr double kMinGridLimit = 4096.0;
+inline constexpr double kMaxGridSamples = 50e6;
 
 /// The time base a trial gets from its master's stamps `t` (see AssembleOnMaster), and what was
-/// done in `change` (`note` says it in words; empty when the stamps stay as logged).
-std::vector<double> PlanTimeBase(std::span<const double> t, const ImportOptions& options, TimeBaseChange& change,
-                                 std::string& note);
+/// done in `change` (`note` says it in words; empty when the stamps stay as logged). nullopt, with
+/// `error` saying why, for a grid beyond the limits above.
+std::optional<std::vector<double>> PlanTimeBase(std::span<const double> t, const ImportOptions& options,
+                                                TimeBaseChange& change, std::string& note, std::string& error);
 
 /// Median step of strictly increasing stamps (0 with fewer than two).
 double MedianStep(std::span<const double> t);

@@ -112,7 +112,9 @@ class DelimitedImporter final : public Importer {
                                        "to give them roles and units", spec.time_column + 1));
     std::vector<Stream> streams;
     streams.push_back(std::move(*stream));
-    Assembled assembled = AssembleOnMaster(streams, 0, options, report);
+    std::optional<Assembled> assembled_or = AssembleOnMaster(streams, 0, options, report, sink);
+    if (!assembled_or) return std::nullopt;
+    Assembled& assembled = *assembled_or;
     bool model_failed = false;
     std::shared_ptr<const RobotModel> model = ResolveModel(options, sink, model_failed);
     if (model_failed) return std::nullopt;

@@ -206,7 +206,9 @@ class HrpsysDataLoggerImporter final : public Importer {
     }
     report.notes.push_back(fmt::format("time base: {} ({} rows); other ports aligned by their stamps",
                                        streams[*master].report.path, streams[*master].t.size()));
-    Assembled assembled = AssembleOnMaster(streams, *master, options, report);
+    std::optional<Assembled> assembled_or = AssembleOnMaster(streams, *master, options, report, sink);
+    if (!assembled_or) return std::nullopt;
+    Assembled& assembled = *assembled_or;
     ConvertBaseMatrix(assembled);
     ConvertZmps(assembled, report);
     return FinishTrial(ports.front().path.filename().string().substr(0, ports.front().path.filename().string().rfind('.')),

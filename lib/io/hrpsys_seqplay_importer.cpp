@@ -171,7 +171,9 @@ class HrpsysSeqplayImporter final : public Importer {
       return std::nullopt;
     }
     (void)zmp_stream;
-    Assembled assembled = AssembleOnMaster(streams, master, options, report);
+    std::optional<Assembled> assembled_or = AssembleOnMaster(streams, master, options, report, sink);
+    if (!assembled_or) return std::nullopt;
+    Assembled& assembled = *assembled_or;
     ConvertWaistMatrix(assembled, report);
     if (waist_stream >= 0 || zmp_stream >= 0) ConvertZmp(assembled, report);
     return FinishTrial(base->filename().string(), std::move(assembled), std::move(model), options.settings.value_or(TrialSettings{}),

@@ -242,7 +242,9 @@ class ManifestImporter final : public Importer {
       streams.push_back(std::move(*stream));
     }
     if (!ok) return std::nullopt;
-    Assembled assembled = AssembleOnMaster(streams, master, options, report);
+    std::optional<Assembled> assembled_or = AssembleOnMaster(streams, master, options, report, sink);
+    if (!assembled_or) return std::nullopt;
+    Assembled& assembled = *assembled_or;
     bool model_failed = false;
     std::shared_ptr<const RobotModel> model = ResolveModel(options, sink, model_failed);
     if (model_failed) return std::nullopt;

@@ -162,7 +162,9 @@ class OpenHrpLogImporter final : public Importer {
     if (!stream) return std::nullopt;
     std::vector<Stream> streams;
     streams.push_back(std::move(*stream));
-    Assembled assembled = AssembleOnMaster(streams, 0, options, report);
+    std::optional<Assembled> assembled_or = AssembleOnMaster(streams, 0, options, report, sink);
+    if (!assembled_or) return std::nullopt;
+    Assembled& assembled = *assembled_or;
     ZmpToWorld(assembled, report);
     return FinishTrial(path.stem().string(), std::move(assembled), std::move(model), options.settings.value_or(TrialSettings{}),
                        std::move(report), path.string(), sink);
@@ -244,7 +246,9 @@ class GrxuiCsvImporter final : public Importer {
     if (!stream) return std::nullopt;
     std::vector<Stream> streams;
     streams.push_back(std::move(*stream));
-    Assembled assembled = AssembleOnMaster(streams, 0, options, report);
+    std::optional<Assembled> assembled_or = AssembleOnMaster(streams, 0, options, report, sink);
+    if (!assembled_or) return std::nullopt;
+    Assembled& assembled = *assembled_or;
     // The root's rotation is axis-angle (x, y, z, angle): one conversion to roll-pitch-yaw.
     for (Channel& channel : assembled.channels) {
       if (channel.key.qualifier != "base_axis_angle" || channel.series.components() != 4) continue;

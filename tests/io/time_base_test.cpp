@@ -265,5 +265,40 @@ TEST(IrregularTimeBase, EurobenchReemcFootWrenchOntoItsMedianRate) {
   EXPECT_LE(trial.time().t.back(), 20.15967082977295);
 }
 
+// A grid is refused when it would be mostly one gap (a clock that jumped) or hold more samples
+// than the limit; a long pause that leaves most of the grid logged is resampled as usual.
+TEST(IrregularTimeBase, GridsFarLongerThanTheLogAreRefusedWithTheNumbers) {
+  std::vector<double> t;
+  for (int k = 0; k < 5000; ++k) t.push_back(0.001 * k + (k % 7 == 0 ? 2e-4 : 0.0));  // 5 s at 1 kHz, jittered
+  std::vector<double> paused = t;
+  for (double& stamp : paused) {
+    if (stamp > 2.5) stamp += 60.0;  // a minute's pause halfway: 65000 grid samples for 5000 logged (13x)
+  }
+  TimeBaseChange change;
+  std::string note, error;
+  const auto grid = io::PlanTimeBase(paused, ImportOptions{}, change, note, error);
+  ASSERT_TRUE(grid) << error;
+  EXPECT_EQ(change.method, "resampled");
+  EXPECT_NEAR(static_cast<double>(grid->size()), 65000.0, 2.0);
+  EXPECT_GT(change.masked_in_gaps, 59000u);
+
+  std::vector<double> jumped = t;
+  for (double& stamp : jumped) {
+    if (stamp > 2.5) stamp += 3600.0;  // an hour: 3.6 million grid samples, 720x the log
+  }
+  EXPECT_FALSE(io::PlanTimeBase(jumped, ImportOptions{}, change, note, error));
+  EXPECT_NE(error.find("over 16 times the 5000 the log holds"), std::string::npos) << error;
+  EXPECT_NE(error.find("follows stamp #2501 of 5000, t = 2.5 s"), std::string::npos) << error;
+
+  ImportOptions absurd;
+  absurd.resample_hz = 1e8;  // 5 s at 100 MHz: 5e8 samples
+  EXPECT_FALSE(io::PlanTimeBase(t, absurd, change, note, error));
+  EXPECT_NE(error.find("more than the 50000000 allowed"), std::string::npos) << error;
+  absurd.resample_hz = 1e4;  // 10x the log's rate: 50000 samples, fine
+  const auto fine = io::PlanTimeBase(t, absurd, change, note, error);
+  ASSERT_TRUE(fine) << error;
+  EXPECT_EQ(fine->size(), 49989u);  // 0.2 ms .. 4.999 s every 0.1 ms
+}
+
 }  // namespace
 }  // namespace zmpkit
