@@ -87,7 +87,7 @@ add_dependencies(analyze_cli_test zmpkit_cli)
 
 # render: ticks, decimation, the cairo renderer (layout, formats, determinism, fonts), the figure set
 zmpkit_add_test(render_test SOURCES render/ticks_test.cpp render/decimate_test.cpp render/cairo_renderer_test.cpp
-  render/figures_test.cpp render/legend_layout_test.cpp LIBS zmpkit::render PkgConfig::cairo ${CMAKE_DL_LIBS})
+  render/figures_test.cpp render/legend_layout_test.cpp render/readable_range_test.cpp LIBS zmpkit::render PkgConfig::cairo ${CMAKE_DL_LIBS})
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/render's private headers
 
 # render: the video's frames (scenes at an instant), schedule, H.264 file (checked with ffprobe and

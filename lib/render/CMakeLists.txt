@@ -27,6 +27,7 @@ target_sources(zmpkit_render PRIVATE
   figure_notes.cpp
   figure_styles.cpp
   reference_figures.cpp
+  readable_range.cpp
   sensor_figures.cpp
   top_view.cpp
   # the cairo renderer: layout, ticks, legend, decimation, drawing, files

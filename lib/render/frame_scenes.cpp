@@ -9,6 +9,7 @@
 
 #include "render/figure_assembly.h"
 #include "render/figure_styles.h"
+#include "render/readable_range.h"
 #include "zmpkit/core/assert.h"
 
 namespace zmpkit::render {
@@ -17,7 +18,8 @@ namespace {
 // Pieces of the top view's history, oldest lightest: enough steps that the fade looks smooth.
 constexpr int kHistoryPieces = 6;
 constexpr double kOldestAlpha = 0.15;
-// Room around the data on the fixed axes [m], and as a fraction of the plots' value range.
+// Room around the top view's data [m], beyond the readable range's own; and around the force
+// plot's values, as a fraction of their range.
 constexpr double kTopViewPadM = 0.05;
 constexpr double kPlotPadFraction = 0.08;
 
@@ -147,36 +149,45 @@ FrameScenes::FrameScenes(const ZmpAnalysis& analysis, const FrameSceneOptions& o
   t_begin_ = std::isnan(options.t_begin) ? a_.t.front() : options.t_begin;
   t_end_ = std::isnan(options.t_end) ? a_.t.back() : options.t_end;
 
-  // The axes hold everything the span will show: traces, soles and support polygons.
+  // Fixed axes over the span, readable (readable_range.h): the soles, the support polygons and the
+  // actual ZMP always in view, the other traces by their bulk, so one that diverges runs off the
+  // frame instead of shrinking the walk to a dot.
   const auto [first, end] = SamplesWithin(a_.t, t_begin_, t_end_);
-  Bounds top_x, top_y, plot_x, plot_y;
+  const auto in_span = [first = first, end = end](std::span<const double> v) { return v.subspan(first, end - first); };
+  ReadableRange top_x, top_y;
+  ReadableRange plot_x = ZmpAxisAnchors(a_, first, end, 0), plot_y = ZmpAxisAnchors(a_, first, end, 1);
   for (const Trace& trace : Traces(a_, /*with_com=*/true)) {
+    const bool actual = std::string_view(trace.name) == "zmp_actual";
     const bool plotted = std::string_view(trace.name) != "com";
-    for (std::size_t k = first; k < end; ++k) {
-      top_x.Add(trace.x[k]);
-      top_y.Add(trace.y[k]);
-      if (plotted) {
-        plot_x.Add(trace.x[k]);
-        plot_y.Add(trace.y[k]);
-      }
+    if (actual) {
+      top_x.Anchor(in_span(trace.x));
+      top_y.Anchor(in_span(trace.y));
+    } else {
+      top_x.Other(in_span(trace.x));
+      top_y.Other(in_span(trace.y));
+    }
+    if (plotted) {
+      plot_x.Other(in_span(trace.x));
+      plot_y.Other(in_span(trace.y));
     }
   }
   for (const FootAnalysis& foot : a_.feet) {
     if (foot.sole_W.size() != a_.t.size()) continue;
     for (std::size_t k = first; k < end; ++k) {
       for (const Eigen::Vector2d& v : foot.sole_W[k]) {
-        top_x.Add(v.x());
-        top_y.Add(v.y());
+        top_x.Anchor(v.x());
+        top_y.Anchor(v.y());
       }
     }
   }
-  const auto padded = [](const Bounds& b, double pad) {
-    return b.empty() ? Range{-0.5, 0.5} : Range{b.min - pad, b.max + pad};
+  const auto padded = [](const ReadableRange& range, double pad) {
+    const std::optional<ReadableFit> fit = range.Fit();
+    return fit ? Range{fit->lo - pad, fit->hi + pad} : Range{-0.5, 0.5};
   };
   top_x_ = padded(top_x, kTopViewPadM);
   top_y_ = padded(top_y, kTopViewPadM);
-  plot_x_ = padded(plot_x, kPlotPadFraction * std::max(plot_x.max - plot_x.min, 0.01));
-  plot_y_ = padded(plot_y, kPlotPadFraction * std::max(plot_y.max - plot_y.min, 0.01));
+  plot_x_ = padded(plot_x, 0.0);
+  plot_y_ = padded(plot_y, 0.0);
 }
 
 std::pair<double, double> FrameScenes::PlotWindow(double t) const {

@@ -163,7 +163,7 @@ PanelLayout LayOutPanel(const Panel& panel, const Rect& plot, const LayoutMetric
         p.legend = FlattestLegend(plot, widths, lm, CollectMarks(panel, p.map, p.lines, {}));
       }
     }
-  } else if (y_fitted && !panel.equal_aspect) {
+  } else if ((y_fitted || panel.y_range_may_grow) && !panel.equal_aspect) {
     const Range extent = PageExtentOfData(panel, p);
     const DrawnMarks data = CollectMarks(panel, p.map, p.lines, {});
     if (extent.lo <= extent.hi && CountCovered(p.legend.box, data) > 0) {
@@ -173,7 +173,8 @@ PanelLayout LayOutPanel(const Panel& panel, const Rect& plot, const LayoutMetric
       const std::vector<double> widths = LegendWidths(p.legend_entries, lm, measure);
       const double share = (FlattestLegend(plot, widths, lm, data).box.height + 2.0 * lm.inset) / plot.height;
       if (share < kMaxHeadroom) {
-        const double data_hi = ranges.y.lo + (plot.bottom() - extent.lo) / plot.height * ranges.y.span();
+        // Data clipped above the panel counts as reaching its top edge, no further.
+        const double data_hi = std::min(ranges.y.hi, ranges.y.lo + (plot.bottom() - extent.lo) / plot.height * ranges.y.span());
         ranges.y.hi = std::max(ranges.y.hi, (data_hi - share * ranges.y.lo) / (1.0 - share));
         p = LayOutAxesAndContents(panel, plot, ranges, m, px_per_pt, measure);
         p.legend = FlattestLegend(plot, widths, lm, CollectMarks(panel, p.map, p.lines, {}));

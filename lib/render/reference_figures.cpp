@@ -9,6 +9,7 @@
 #include "render/figure_builders.h"
 #include "render/figure_notes.h"
 #include "render/figure_styles.h"
+#include "render/readable_range.h"
 #include "zmpkit/analysis/metrics.h"
 #include "zmpkit/core/assert.h"
 
@@ -29,6 +30,18 @@ std::string ErrorStatsText(const char* axis, const ErrorStats& s) {
                      1e3 * s.max_abs, 1e3 * s.bias, s.samples);
 }
 
+// The x and y panels' ranges kept readable (readable_range.h); a note when a value is off a panel.
+void FitZmpPanels(TimeFigure& figure, const FigureInput& input, std::size_t x, std::size_t y) {
+  const TimeWindow& w = input.window;
+  const std::size_t off_x = FitReadableY(figure.panel(x), ZmpAxisAnchors(input.analysis, w.first, w.end, 0));
+  if (y == kNoPanel) {
+    if (off_x > 0) figure.AddNote(RangeNote({{"x", off_x}}));
+    return;
+  }
+  const std::size_t off_y = FitReadableY(figure.panel(y), ZmpAxisAnchors(input.analysis, w.first, w.end, 1));
+  if (off_x + off_y > 0) figure.AddNote(RangeNote({{"x", off_x}, {"y", off_y}}));
+}
+
 }  // namespace
 
 std::optional<FigureWithData> BuildReferenceZmpFigure(const FigureInput& input, std::string& reason) {
@@ -46,6 +59,7 @@ std::optional<FigureWithData> BuildReferenceZmpFigure(const FigureInput& input, 
   figure.AddNote("Eq.4: multi-body ZMP of the links' point masses; " + PlaneNote(a));
   figure.AddNote(SmoothingNote(a));
   figure.AddNote(RawNote());
+  FitZmpPanels(figure, input, x, kNoPanel);
   return figure.TakeIfData(reason);
 }
 
@@ -63,6 +77,7 @@ std::optional<FigureWithData> BuildPseudoZmpFigure(const FigureInput& input, std
   figure.AddNote("Eq.6: the cart-table ZMP of the whole-body CoM at a constant height; " + HrefNote(a));
   figure.AddNote(SmoothingNote(a));
   figure.AddNote(RawNote());
+  FitZmpPanels(figure, input, x, y);
   return figure.TakeIfData(reason);
 }
 
@@ -81,6 +96,7 @@ std::optional<FigureWithData> BuildReferenceVsActualFigure(const FigureInput& in
   figure.AddNote(SmoothingNote(a));
   figure.AddNote(ContactNote(a));
   figure.AddNote(WrenchNote(a));
+  FitZmpPanels(figure, input, x, y);
   return figure.TakeIfData(reason);
 }
 
@@ -119,6 +135,14 @@ std::optional<FigureWithData> BuildZmpErrorFigure(const FigureInput& input, std:
   figure.AddNote(SmoothingNote(a));
   figure.AddNote(ContactNote(a));
   figure.AddNote(WrenchNote(a));
+  // No anchors here: the bulk of the error alone sets the ranges, so a reference ZMP that diverges
+  // for a moment does not hide the centimetres the rest of the trial is about.
+  const std::size_t off_x = FitReadableY(figure.panel(x), ReadableRange{});
+  const std::size_t off_y = FitReadableY(figure.panel(y), ReadableRange{});
+  if (off_x + off_y > 0) {
+    figure.AddNote(fmt::format("y ranges: the 1st-99th percentile of the error widened by 50 % ({}; {})",
+                               OffPanelText("x", off_x), OffPanelText("y", off_y)));
+  }
   return figure.TakeIfData(reason);
 }
 

@@ -10,44 +10,11 @@
 #include "render/figure_builders.h"
 #include "render/figure_notes.h"
 #include "render/figure_styles.h"
+#include "render/readable_range.h"
 #include "zmpkit/core/assert.h"
 
 namespace zmpkit::render {
 namespace {
-
-// The p-quantile (0..1) of sorted values, interpolated between order statistics.
-double Quantile(const std::vector<double>& sorted, double p) {
-  const double h = p * static_cast<double>(sorted.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
-}
-
-// The panel's y range from the 1st to the 99th percentile of its lines' finite values, widened by
-// 50 % (a quarter each side): Eq.8's spikes (τ/F with F → 0) run metres off while the CoP moves
-// centimetres, and fitting them would flatten the walk to a line. When every value fits in that
-// range anyway the panel is left to fit its data. Returns how many values lie off the panel.
-std::size_t ClipToPercentiles(Panel& panel) {
-  std::vector<double> values;
-  for (const LineSeries& line : panel.lines) {
-    for (double v : line.y) {
-      if (std::isfinite(v)) values.push_back(v);
-    }
-  }
-  if (values.empty()) return 0;
-  std::sort(values.begin(), values.end());
-  const double p1 = Quantile(values, 0.01), p99 = Quantile(values, 0.99);
-  const double low = p1 - 0.25 * (p99 - p1), high = p99 + 0.25 * (p99 - p1);
-  if (values.front() >= low && values.back() <= high) return 0;
-  panel.y_min = low;
-  panel.y_max = high;
-  return static_cast<std::size_t>(
-      std::count_if(values.begin(), values.end(), [&](double v) { return v < low || v > high; }));
-}
-
-std::string OffPanelText(const char* axis, std::size_t off) {
-  return off == 0 ? fmt::format("{}: fitted, every value shown", axis) : fmt::format("{}: {} values off the panel", axis, off);
-}
 
 std::string FootName(const FootAnalysis& foot) {
   return fmt::format("{} ({})", foot.geometry.sensor, foot.geometry.left ? "left" : "right");
@@ -74,13 +41,12 @@ std::optional<FigureWithData> BuildActualZmpFigure(const FigureInput& input, std
     AddPointLines(figure, x, y, name, a.feet[f].geometry.sensor + " Eq.8 CoP", FootStyle(f), a.feet[f].cop.eq8_unmasked.p, n);
   }
   AddPointLines(figure, x, y, "zmp_actual", "zmp_actual (exact)", ActualStyle(), a.actual.exact.p, n);
-  const std::size_t off_x = ClipToPercentiles(figure.panel(x));
-  const std::size_t off_y = ClipToPercentiles(figure.panel(y));
+  const std::size_t off_x = FitReadableY(figure.panel(x), ZmpAxisAnchors(a, input.window.first, input.window.end, 0));
+  const std::size_t off_y = FitReadableY(figure.panel(y), ZmpAxisAnchors(a, input.window.first, input.window.end, 1));
   figure.AddNote(TrialNote(a, input.window));
   figure.AddNote("Eq.8: x = -τ_y / F_z, y = τ_x / F_z in the sensor frame, at every sample; bands: a foot out of "
                  "contact with a finite force");
-  figure.AddNote(fmt::format("y ranges: 1st-99th percentile of the values drawn, widened by 50 % ({}; {})",
-                             OffPanelText("x", off_x), OffPanelText("y", off_y)));
+  figure.AddNote(RangeNote({{"x", off_x}, {"y", off_y}}));
   figure.AddNote(ContactNote(a));
   figure.AddNote(WrenchNote(a));
   return figure.TakeIfData(reason);
@@ -104,17 +70,29 @@ std::optional<FigureWithData> BuildStabilityMarginFigure(const FigureInput& inpu
   const Drawn drawn[] = {{"zmp_actual", "zmp_actual", ActualStyle()},
                          {"zmp_full", "zmp_full", FullStyle()},
                          {"com", "CoM projection", ComStyle()}};
+  ReadableRange anchors;
   for (const Drawn& d : drawn) {
     const auto it = std::find_if(a.margins.begin(), a.margins.end(), [&d](const auto& m) { return m.first == d.name; });
     if (it == a.margins.end()) continue;
     ZMPKIT_DEMAND(it->second.size() == n);
     figure.AddLine(p, d.label, d.style, fmt::format("margin:{} [m]", d.name), it->second);
+    // The actual ZMP's margin and the polygon's edge (zero) always in view; a reference that
+    // diverges runs off the panel.
+    if (std::string_view(d.name) == "zmp_actual") {
+      anchors.Anchor(std::span<const double>(it->second).subspan(input.window.first, input.window.size()));
+    }
   }
   figure.AddNote(TrialNote(a, input.window));
   figure.AddNote("margin: signed distance to the edge of the hull of the soles in contact, positive inside; "
                  "undefined in flight");
   figure.AddNote(SmoothingNote(a));
   figure.AddNote(ContactNote(a));
+  anchors.Anchor(0.0);
+  if (const std::size_t off = FitReadableY(figure.panel(p), anchors); off > 0) {
+    figure.AddNote(fmt::format("y range: zmp_actual's margin and zero always in view; the other margins by their "
+                               "bulk (1st-99th percentile widened by 50 %, at most one anchor span beyond; {})",
+                               OffPanelText("margin", off)));
+  }
   return figure.TakeIfData(reason);
 }
 

@@ -12,6 +12,7 @@
 #include "render/figure_builders.h"
 #include "render/figure_notes.h"
 #include "render/figure_styles.h"
+#include "render/readable_range.h"
 #include "zmpkit/core/assert.h"
 
 namespace zmpkit::render {
@@ -164,6 +165,15 @@ class TopViewBuilder {
     samples_.columns[0].assign(a_.t.begin() + static_cast<std::ptrdiff_t>(window_.first),
                                a_.t.begin() + static_cast<std::ptrdiff_t>(window_.end));
     for (const Trace& trace : traces) {
+      const auto in_window = [&](std::span<const double> v) { return v.subspan(window_.first, window_.size()); };
+      if (trace.name == "zmp_actual") {
+        range_x_.Anchor(in_window(trace.x));
+        range_y_.Anchor(in_window(trace.y));
+      } else {
+        range_x_.Other(in_window(trace.x));
+        range_y_.Other(in_window(trace.y));
+        others_.push_back({in_window(trace.x), in_window(trace.y)});
+      }
       samples_.Add(trace.name + ".x [m]");
       samples_.columns.back().assign(trace.x.begin() + static_cast<std::ptrdiff_t>(window_.first),
                                      trace.x.begin() + static_cast<std::ptrdiff_t>(window_.end));
@@ -241,6 +251,12 @@ class TopViewBuilder {
       figure.notes.push_back(ContactNote(a_));
     }
     figure.notes.push_back(SmoothingNote(a_));
+    if (const std::size_t off = FitReadableRanges(); off > 0) {
+      figure.notes.push_back(fmt::format("ranges: the soles, the support polygons and zmp_actual always in view; the "
+                                         "other traces by their bulk (1st-99th percentile widened by 50 %, at most one "
+                                         "span of those beyond); {} points of them off the panel",
+                                         off));
+    }
     figure.width_mm = FigureWidthMm(input.options.column);
     figure.height_mm = HeightFor(figure.width_mm);
     figure.panels.push_back(std::move(panel_));
@@ -260,6 +276,33 @@ class TopViewBuilder {
   }
 
  private:
+  // The panel's ranges when a trace other than zmp_actual would run far off (readable_range.h);
+  // returns how many of those traces' points are then off the panel. When none is, the renderer
+  // fits everything drawn, as before.
+  std::size_t FitReadableRanges() {
+    for (const PolygonShape& polygon : panel_.polygons) {
+      for (const auto& v : polygon.vertices) {
+        range_x_.Anchor(v[0]);
+        range_y_.Anchor(v[1]);
+      }
+    }
+    const std::optional<ReadableFit> fx = range_x_.Fit(), fy = range_y_.Fit();
+    if (!fx || !fy) return 0;
+    std::size_t off = 0;
+    for (const auto& [x, y] : others_) {
+      for (std::size_t k = 0; k < x.size(); ++k) {
+        if (!std::isfinite(x[k]) || !std::isfinite(y[k])) continue;
+        if (x[k] < fx->lo || x[k] > fx->hi || y[k] < fy->lo || y[k] > fy->hi) ++off;
+      }
+    }
+    if (off == 0) return 0;
+    panel_.x_min = fx->lo;
+    panel_.x_max = fx->hi;
+    panel_.y_min = fy->lo;
+    panel_.y_max = fy->hi;
+    return off;
+  }
+
   void AddPolygon(PolygonShape shape, double kind, double foot, double t) {
     const auto id = static_cast<double>(panel_.polygons.size());
     for (const auto& v : shape.vertices) {
@@ -286,11 +329,16 @@ class TopViewBuilder {
       y0 = std::min(y0, y);
       y1 = std::max(y1, y);
     };
-    for (const LineSeries& line : panel_.lines) {
-      for (std::size_t i = 0; i < line.x.size(); ++i) extend(line.x[i], line.y[i]);
-    }
-    for (const PolygonShape& polygon : panel_.polygons) {
-      for (const auto& v : polygon.vertices) extend(v[0], v[1]);
+    if (panel_.x_min < panel_.x_max && panel_.y_min < panel_.y_max) {  // the readable ranges, when set
+      extend(panel_.x_min, panel_.y_min);
+      extend(panel_.x_max, panel_.y_max);
+    } else {
+      for (const LineSeries& line : panel_.lines) {
+        for (std::size_t i = 0; i < line.x.size(); ++i) extend(line.x[i], line.y[i]);
+      }
+      for (const PolygonShape& polygon : panel_.polygons) {
+        for (const auto& v : polygon.vertices) extend(v[0], v[1]);
+      }
     }
     if (!(x1 > x0) || !(y1 >= y0)) return 0.75 * width_mm;
     return std::min(width_mm * std::clamp((y1 - y0) / (x1 - x0) + 0.45, 0.75, 1.1) + kLegendBandMm, 1.1 * width_mm);
@@ -301,6 +349,8 @@ class TopViewBuilder {
   std::size_t n_;
   Panel panel_;
   Block samples_, polygons_, touchdowns_;
+  ReadableRange range_x_, range_y_;  // zmp_actual and the polygons anchor them
+  std::vector<std::pair<std::span<const double>, std::span<const double>>> others_;  // the other traces in the window
   bool has_data_{false};
   std::size_t segments_{0};
   double segment_s_{0.0};

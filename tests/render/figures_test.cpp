@@ -305,7 +305,7 @@ TEST(FigureSetTest, Fig3ShowsRawAndSmoothedEq4AndThePlan) {
   EXPECT_TRUE(smoothed->style.dash_pt.empty());
 }
 
-TEST(FigureSetTest, Fig6ShowsTheSpikesButClipsItsRangeToThePercentiles) {
+TEST(FigureSetTest, Fig6ShowsTheSpikesButKeepsItsRangeReadable) {
   const ZmpAnalysis& a = Walk();
   const FigureSet set = BuildFigureSet(a, {});
   const FigureWithData& f = Find(set, "fig6_actual_zmp");
@@ -332,10 +332,31 @@ TEST(FigureSetTest, Fig6ShowsTheSpikesButClipsItsRangeToThePercentiles) {
     for (double v : actual->y) {
       if (std::isfinite(v)) drawn.push_back(v);
     }
-    // The range: 1st-99th percentile widened by half its span.
+    // The range (readable_range.h): the anchors (the support polygons and zmp_actual) in view, the
+    // rest by the 1st-99th percentile widened by half its span, never more than one anchor span
+    // beyond the anchors; 5 % padding each side.
+    double anchor_lo = INFINITY, anchor_hi = -INFINITY;
+    for (std::size_t k = 0; k < a.support_W.size(); ++k) {
+      for (const Eigen::Vector2d& v : a.support_W[k]) {
+        anchor_lo = std::min(anchor_lo, v[axis]);
+        anchor_hi = std::max(anchor_hi, v[axis]);
+      }
+    }
+    for (double v : actual->y) {
+      if (!std::isfinite(v)) continue;
+      anchor_lo = std::min(anchor_lo, v);
+      anchor_hi = std::max(anchor_hi, v);
+    }
+    const double reach = std::max(anchor_hi - anchor_lo, 0.05);
     const double p1 = Quantile(drawn, 0.01), p99 = Quantile(drawn, 0.99);
-    EXPECT_NEAR(panel.y_min, p1 - 0.25 * (p99 - p1), 1e-12);
-    EXPECT_NEAR(panel.y_max, p99 + 0.25 * (p99 - p1), 1e-12);
+    const double least = *std::min_element(drawn.begin(), drawn.end());
+    const double most = *std::max_element(drawn.begin(), drawn.end());
+    const double bulk_lo = std::max(p1 - 0.25 * (p99 - p1), least), bulk_hi = std::min(p99 + 0.25 * (p99 - p1), most);
+    const double lo = std::min(anchor_lo, std::clamp(bulk_lo, anchor_lo - reach, anchor_hi + reach));
+    const double hi = std::max(anchor_hi, std::clamp(bulk_hi, anchor_lo - reach, anchor_hi + reach));
+    EXPECT_NEAR(panel.y_min, lo - 0.05 * (hi - lo), 1e-12);
+    EXPECT_NEAR(panel.y_max, hi + 0.05 * (hi - lo), 1e-12);
+    EXPECT_TRUE(panel.y_range_may_grow);  // the layout may still make room for the legend
     // The spikes run off it; the net actual ZMP never does.
     EXPECT_GT(largest_foot_value, std::max(std::abs(panel.y_min), std::abs(panel.y_max)));
     for (double v : actual->y) {

@@ -11,9 +11,7 @@
 /// - `fig4_pseudo_zmp`: Eq.6's cart-table ZMP, x and y panels, raw and smoothed (Fig.4).
 /// - `fig6_actual_zmp`: each foot's Eq.8 CoP at every sample (`cop_eq8_unmasked:*`, spikes and
 ///   all, Fig.6) and the net exact `zmp_actual`, x and y panels, with bands where a foot carries
-///   near-zero force. The y range is the 1st-99th percentile of the panel's plotted values widened
-///   by 50 % (a quarter of that span each side), so spikes run off the panel instead of squashing it;
-///   when no value lies outside that range, the range is left to the renderer to fit.
+///   near-zero force. Its spikes run off the panel instead of squashing it (the readable ranges below).
 /// - `fig7_reference_vs_actual`: `zmp_full` and `zmp_eq4` against `zmp_actual`, x and y (Fig.7).
 /// - `top_view`: equal-aspect x-y: footprints, support polygons, traces of `zmp_actual`,
 ///   `zmp_full`, `planned_zmp` and the CoM's ground projection, touchdowns; history fades.
@@ -21,6 +19,14 @@
 /// - `foot_forces`: one panel per foot: f_z, contact, the contact thresholds, near-zero force.
 /// - `zmp_error`: `zmp_full − zmp_actual`, x and y, with its RMS, max and bias in the notes.
 /// Every figure's notes name the trial, the time span and the settings that shaped its data.
+///
+/// Readable ranges (render/readable_range.h): the soles, the support polygons and the actual ZMP
+/// (for the margins: zmp_actual's margin and zero) are always in view; the other series count with
+/// their 1st-99th percentile widened by 50 %, at most one anchor span beyond the anchors, and only
+/// when showing everything would take more than three times that. A diverging reference ZMP or
+/// Eq.8's spikes then run off the panel, and a note counts the values off each panel. The zmp_error
+/// figure has no anchors: its percentiles alone. The video's and the viewer's fixed axes follow
+/// the same rule.
 ///
 /// CSV layout (FigureWithData::csv_header/csv_columns; FigureCsv writes it):
 /// Header cells hold no commas, so the CSV needs no quoting.

@@ -73,6 +73,9 @@ struct Panel {
   std::string x_label, y_label;    ///< with units: "time [s]", "x [m]"
   /// Axis ranges; when min >= max the renderer fits the data (with a 5 % margin).
   double x_min{0.0}, x_max{0.0}, y_min{0.0}, y_max{0.0};
+  /// A given y range that may still grow upwards for the legend, as a fitted one does (a range
+  /// chosen to clip a diverging series, not one the user fixed).
+  bool y_range_may_grow{false};
   bool equal_aspect{false};        ///< one data unit is as long on both axes (top views)
   std::vector<Band> bands;         ///< drawn first
   std::vector<PolygonShape> polygons;
