@@ -143,3 +143,12 @@ add_dependencies(report_cli_test zmpkit_cli)
 target_compile_definitions(report_cli_test PRIVATE
   ZMPKIT_BROWSER_CHECK="${CMAKE_CURRENT_SOURCE_DIR}/reports/browser_check.py"
   ZMPKIT_REPORT_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/report_screenshots")
+
+# io/bag: ROS bags — the MCAP reader on the conformance files, the rosbag2 sample bags and
+# damaged files made by the tests
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(bag_test_zstd REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(bag_test_lz4 REQUIRED IMPORTED_TARGET liblz4)
+zmpkit_add_test(bag_test SOURCES io/bag/mcap_conformance_test.cpp
+  LIBS nlohmann_json::nlohmann_json PkgConfig::bag_test_zstd PkgConfig::bag_test_lz4)
+target_include_directories(bag_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/io/bag's private headers

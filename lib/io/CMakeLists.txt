@@ -2,9 +2,20 @@
 # yaml-cpp (libyaml-cpp-dev) reads trial manifests; fast_float (libfast-float-dev) parses numbers.
 find_package(yaml-cpp REQUIRED)
 find_package(FastFloat REQUIRED)
+# libzstd (libzstd-dev) and liblz4 (liblz4-dev) decompress MCAP chunks (bag/chunk_decompress.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(zstd REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(lz4 REQUIRED IMPORTED_TARGET liblz4)
 
 target_sources(zmpkit_core PRIVATE
   assemble.cpp
+  # bag/: ROS bags (MCAP container now), the container-neutral bag API, message decoding
+  bag/chunk_decompress.cpp
+  bag/crc32.cpp
+  bag/file_bytes.cpp
+  bag/mcap_bag.cpp
+  bag/mcap_reader.cpp
+  bag/mcap_records.cpp
   delimited_importer.cpp
   export.cpp
   finish.cpp
@@ -23,4 +34,4 @@ target_sources(zmpkit_core PRIVATE
   table_stream.cpp
   text_table.cpp
 )
-target_link_libraries(zmpkit_core PRIVATE yaml-cpp FastFloat::fast_float)
+target_link_libraries(zmpkit_core PRIVATE yaml-cpp FastFloat::fast_float PkgConfig::zstd PkgConfig::lz4)
