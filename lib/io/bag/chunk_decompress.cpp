@@ -9,6 +9,7 @@
 #include <lz4frame.h>
 #define ZSTD_STATIC_LINKING_ONLY  // ZSTD_decompressBound (exported by Debian's libzstd 1.5)
 #include <zstd.h>
+#include <zstd_errors.h>
 
 namespace zmpkit::bag {
 
@@ -23,6 +24,7 @@ std::string Zstd(std::span<const std::byte> in, std::vector<std::byte>& out) {
   thread_local std::unique_ptr<ZSTD_DCtx, decltype(&ZSTD_freeDCtx)> context(ZSTD_createDCtx(), &ZSTD_freeDCtx);
   if (!context) return "zstd: out of memory for a decompression context";
   const std::size_t written = ZSTD_decompressDCtx(context.get(), out.data(), out.size(), in.data(), in.size());
+  if (ZSTD_getErrorCode(written) == ZSTD_error_dstSize_tooSmall) return fmt::format("zstd: more than the stated {} bytes", out.size());
   if (ZSTD_isError(written)) return fmt::format("zstd: {}", ZSTD_getErrorName(written));
   if (written != out.size()) return fmt::format("zstd: {} bytes decompressed, the chunk says {}", written, out.size());
   return {};

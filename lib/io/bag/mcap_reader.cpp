@@ -48,16 +48,16 @@ std::unique_ptr<McapFile> McapFile::FromBytes(std::vector<std::byte> bytes, std:
 bool McapFile::ReadRecordAt(std::span<const std::byte> bytes, std::uint64_t offset, std::uint64_t end, std::uint8_t& opcode,
                             Bytes& content, Record& record, const std::string& where, DiagnosticSink& sink) const {
   ByteCursor cursor(bytes.subspan(0, end).subspan(offset));
+  const char* const within = bytes.data() == file_->bytes().data() ? "the file's records" : "the chunk's records";
   std::uint64_t length = 0;
   if (!cursor.U8(opcode) || !cursor.U64(length)) {
     sink.Error(name_, 0, 0, fmt::format("{}: a record's opcode and length (9 bytes) run past the end of {} ({} bytes left)",
-                                        where, end == size() ? "the file" : "the records", end - offset));
+                                        where, within, end - offset));
     return false;
   }
   if (length > cursor.remaining()) {
     sink.Error(name_, 0, 0, fmt::format("{}: {} record of {} bytes runs past the end of {} ({} bytes left)", where,
-                                        RecordName(opcode), length, end == size() ? "the file" : "the records",
-                                        cursor.remaining()));
+                                        RecordName(opcode), length, within, cursor.remaining()));
     return false;
   }
   cursor.Bytes(length, content);
