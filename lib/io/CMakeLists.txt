@@ -10,12 +10,14 @@ pkg_check_modules(lz4 REQUIRED IMPORTED_TARGET liblz4)
 target_sources(zmpkit_core PRIVATE
   assemble.cpp
   # bag/: ROS bags (MCAP container now), the container-neutral bag API, message decoding
+  bag/cdr_decoder.cpp
   bag/chunk_decompress.cpp
   bag/crc32.cpp
   bag/file_bytes.cpp
   bag/mcap_bag.cpp
   bag/mcap_reader.cpp
   bag/mcap_records.cpp
+  bag/ros2msg.cpp
   delimited_importer.cpp
   export.cpp
   finish.cpp
