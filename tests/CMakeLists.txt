@@ -152,5 +152,6 @@ pkg_check_modules(bag_test_lz4 REQUIRED IMPORTED_TARGET liblz4)
 find_package(yaml-cpp REQUIRED)  # the rosbag2 samples' metadata.yaml, read independently of zmpkit
 zmpkit_add_test(bag_test SOURCES io/bag/mcap_conformance_test.cpp io/bag/mcap_rosbag2_test.cpp
   io/bag/mcap_damaged_test.cpp io/bag/ros2msg_test.cpp
+  io/bag/cdr_decoder_test.cpp
   LIBS nlohmann_json::nlohmann_json yaml-cpp PkgConfig::bag_test_zstd PkgConfig::bag_test_lz4)
 target_include_directories(bag_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/io/bag's private headers

@@ -188,8 +188,8 @@ class Decoder {
     std::uint32_t length = 0;
     if (!Read(length)) return false;
     if (length > body_.size() - pos_) {
-      return Fail(fmt::format("a string of {} bytes at offset {} runs past the message's end ({} bytes left)", length, pos_,
-                              body_.size() - pos_));
+      return Fail(fmt::format("a string of {} bytes at offset {} runs past the message's end ({} bytes left): the message is "
+                              "shorter than its definition", length, pos_, body_.size() - pos_));
     }
     std::string_view text(reinterpret_cast<const char*>(body_.data() + pos_), length);
     pos_ += length;
