@@ -5,6 +5,7 @@ add_executable(zmpkit_cli
   exit_codes.cpp
   model_info.cpp
   info.cpp info_resolved.cpp export.cpp time_base_options.h  # zmpkit info / export (importers); the time-base options of every verb
+  bag_info.cpp  # zmpkit info on a ROS bag (topics, types, counts, rates)
   simulate.cpp  # zmpkit simulate (samples/sim)
   analyze.cpp analysis_summary.cpp analysis_options.cpp  # zmpkit analyze (lib/analysis)
   figures.cpp  # zmpkit figures (lib/render)

@@ -1,17 +1,20 @@
 // `zmpkit info TRIAL [--json]`: what an import read, file by file (rows read and dropped and why,
 // values masked, time span, rate, gaps, channels), the resamplings onto the time base, and the
 // inputs it could not map; the model joints the log lacks and the logged joints no model joint
-// has; what the trial resolved (info_resolved.h). Also registers `zmpkit export` (export.cpp).
+// has; what the trial resolved (info_resolved.h); a ROS bag's topics (bag_info.cpp). Also registers
+// `zmpkit export` (export.cpp).
 
 #include <string>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "bag_info.h"
 #include "exit_codes.h"
 #include "info_resolved.h"
 #include "time_base_options.h"
 #include "verbs.h"
+#include "zmpkit/io/bag_info.h"
 #include "zmpkit/io/importer.h"
 #include "zmpkit/model/robot_model.h"
 
@@ -129,6 +132,8 @@ void RegisterIoVerbs(CLI::App& app, VerbRunner& runner) {
   AddTimeBaseOptions(info, options->time_base);
   info->callback([options, &runner] {
     runner = [options] {
+      // A ROS bag is listed by its topics until the bag importer maps them to a trial (issue 19).
+      if (options->format.empty() && IsBag(options->path)) return RunBagInfo(options->path, options->json);
       std::optional<ImportedTrial> imported = ImportForCli(options->path, options->format, options->model, options->missing_joints,
                                                              options->time_base);
       if (!imported) return static_cast<int>(kBadInput);

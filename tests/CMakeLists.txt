@@ -155,3 +155,5 @@ zmpkit_add_test(bag_test SOURCES io/bag/mcap_conformance_test.cpp io/bag/mcap_ro
   io/bag/cdr_decoder_test.cpp
   LIBS nlohmann_json::nlohmann_json yaml-cpp PkgConfig::bag_test_zstd PkgConfig::bag_test_lz4)
 target_include_directories(bag_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/io/bag's private headers
+zmpkit_add_test(bag_info_cli_test SOURCES cli/bag_info_cli_test.cpp LIBS nlohmann_json::nlohmann_json)  # zmpkit info BAG
+add_dependencies(bag_info_cli_test zmpkit_cli)

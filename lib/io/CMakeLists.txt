@@ -9,6 +9,7 @@ pkg_check_modules(lz4 REQUIRED IMPORTED_TARGET liblz4)
 
 target_sources(zmpkit_core PRIVATE
   assemble.cpp
+  bag_info.cpp  # zmpkit info on a ROS bag: topics, types, counts, rates, decodability
   # bag/: ROS bags (MCAP container now), the container-neutral bag API, message decoding
   bag/cdr_decoder.cpp
   bag/chunk_decompress.cpp
