@@ -53,8 +53,12 @@ done
 for format in "${model_formats[@]}"; do
   run_target "fuzz_model_$format" "tests/fuzz/seeds/model_$format" "tests/data/models/${model_fixtures[$format]}"
 done
+# ROS bags: the MCAP reader seeded with the conformance files and rosbag2's sample bags (where
+# ../shared/data is beside the checkout), the CDR decoder with tests/fuzz/seeds/bag_cdr
+run_target fuzz_bag_mcap tests/fuzz/seeds/bag_mcap ../shared/data/mcap-conformance ../shared/data/rosbag2-samples/mcap
+run_target fuzz_bag_cdr tests/fuzz/seeds/bag_cdr
 if [ ${#failed[@]} -gt 0 ]; then
   echo "fuzz: ${#failed[@]} target(s) failed: ${failed[*]}" >&2
   exit 1
 fi
-echo "fuzz: all $((${#formats[@]} + ${#model_formats[@]})) targets ran ${seconds}s each without a crash or sanitizer report"
+echo "fuzz: all $((${#formats[@]} + ${#model_formats[@]} + 2)) targets ran ${seconds}s each without a crash or sanitizer report"

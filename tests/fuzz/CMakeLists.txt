@@ -1,4 +1,4 @@
-# libFuzzer targets, one per text importer and per model format (clang only: CC=clang CXX=clang++
+# libFuzzer targets, one per text importer and per model format, and the ROS bag readers (clang only: CC=clang CXX=clang++
 # -DZMPKIT_BUILD_FUZZERS=ON; libFuzzer comes with Debian's libclang-rt-14-dev). zmpkit_core is
 # built with clang's coverage instrumentation (-fsanitize=fuzzer-no-link) so that libFuzzer sees
 # the importers' branches, not only the harness's. scripts/run-fuzzers.sh configures a build
@@ -47,5 +47,16 @@ foreach(entry IN LISTS zmpkit_model_fuzzers)
   target_link_options(fuzz_model_${format} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(fuzz_model_${format} PRIVATE zmpkit::core zmpkit_build_flags)
   list(APPEND zmpkit_fuzz_targets fuzz_model_${format})
+endforeach()
+# ROS bags (fuzz_bag.cpp): the MCAP reader with CDR decoding (fuzz_bag_mcap), and the ros2msg parser
+# with the CDR decoder alone (fuzz_bag_cdr). They reach lib/io/bag's private headers.
+foreach(bag IN ITEMS mcap cdr)
+  add_executable(fuzz_bag_${bag} fuzz_bag.cpp)
+  target_compile_definitions(fuzz_bag_${bag} PRIVATE ZMPKIT_FUZZ_BAG="${bag}")
+  target_include_directories(fuzz_bag_${bag} PRIVATE ${PROJECT_SOURCE_DIR}/lib)
+  target_compile_options(fuzz_bag_${bag} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_bag_${bag} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_bag_${bag} PRIVATE zmpkit::core zmpkit_build_flags)
+  list(APPEND zmpkit_fuzz_targets fuzz_bag_${bag})
 endforeach()
 add_custom_target(fuzzers DEPENDS ${zmpkit_fuzz_targets})
