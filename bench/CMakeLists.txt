@@ -39,3 +39,11 @@ target_compile_definitions(render3d_bench PRIVATE ZMPKIT_SAMPLES_DIR="${PROJECT_
 add_executable(viewer_bench viewer_bench.cpp)
 target_link_libraries(viewer_bench PRIVATE zmpkit_viewer benchmark::benchmark)
 target_compile_definitions(viewer_bench PRIVATE ZMPKIT_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+
+# ROS 2 bags: a 2-minute 1 kHz JointState stream in zstd MCAP chunks, read and decoded (issue 19).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(bench_zstd REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(bench_lz4 REQUIRED IMPORTED_TARGET liblz4)
+add_executable(bag_bench bag_bench.cpp)
+target_include_directories(bag_bench PRIVATE ${PROJECT_SOURCE_DIR}/lib ${PROJECT_SOURCE_DIR}/tests)  # lib/io/bag; the tests' MCAP writer
+target_link_libraries(bag_bench PRIVATE zmpkit::core benchmark::benchmark PkgConfig::bench_zstd PkgConfig::bench_lz4)
