@@ -79,7 +79,7 @@ class McapBagReader final : public BagReader {
       std::sort(indexes.begin(), indexes.end(),
                 [](const auto& a, const auto& b) { return a.chunk_start_offset < b.chunk_start_offset; });
       for (const mcap::ChunkIndex& index : indexes) {
-        if (!file_->ForEachRecordInChunk(index.chunk_start_offset, visit, sink)) {
+        if (!file_->ForEachRecordInChunk(index.chunk_start_offset, index.chunk_length, visit, sink)) {
           ok = false;
           break;
         }

@@ -233,7 +233,9 @@ bool McapFile::ForEachRecord(const std::function<bool(const RecordAt&)>& visit, 
       sink.Warning(name_, 0, 0, fmt::format("byte {}: the file ends inside a record's opcode and length; read up to there", at));
       return true;
     }
-    if (!ReadRecordAt(bytes, at, end, opcode, content, record, fmt::format("byte {}", at), sink)) return false;
+    // Records before the footer end where the footer starts: none may reach into it.
+    const std::uint64_t limit = footer_ && at < footer_offset_ ? footer_offset_ : end;
+    if (!ReadRecordAt(bytes, at, limit, opcode, content, record, fmt::format("byte {}", at), sink)) return false;
     const auto op = static_cast<Opcode>(opcode);
     if (op == Opcode::kFooter && at != footer_offset_) {
       Error(sink, at, fmt::format("a Footer record before the end of the file (the file's Footer is at byte {})", footer_offset_));
@@ -272,8 +274,8 @@ bool McapFile::ForEachRecord(const std::function<bool(const RecordAt&)>& visit, 
   return true;
 }
 
-bool McapFile::ForEachRecordInChunk(std::uint64_t chunk_offset, const std::function<bool(const RecordAt&)>& visit,
-                                    DiagnosticSink& sink) const {
+bool McapFile::ForEachRecordInChunk(std::uint64_t chunk_offset, std::uint64_t chunk_length,
+                                    const std::function<bool(const RecordAt&)>& visit, DiagnosticSink& sink) const {
   std::uint8_t opcode = 0;
   Bytes content;
   Record record;
@@ -287,6 +289,11 @@ bool McapFile::ForEachRecordInChunk(std::uint64_t chunk_offset, const std::funct
   }
   if (opcode != static_cast<std::uint8_t>(Opcode::kChunk)) {
     Error(sink, chunk_offset, fmt::format("a chunk index points at a {} record, not a Chunk", RecordName(opcode)));
+    return false;
+  }
+  if (chunk_length != 0 && chunk_length != kRecordPrefix + content.size()) {
+    Error(sink, chunk_offset, fmt::format("the chunk index says the Chunk record is {} bytes, it is {}", chunk_length,
+                                          kRecordPrefix + content.size()));
     return false;
   }
   bool stop = false;

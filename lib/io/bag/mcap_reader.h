@@ -64,10 +64,11 @@ class McapFile {
   /// visited). Views in a record are valid during the call only.
   bool ForEachRecord(const std::function<bool(const RecordAt&)>& visit, DiagnosticSink& sink) const;
 
-  /// Visits the records of the chunk at `chunk_offset` (which must be a Chunk record), as
-  /// ForEachRecord would. For readers that go by the chunk index.
-  bool ForEachRecordInChunk(std::uint64_t chunk_offset, const std::function<bool(const RecordAt&)>& visit,
-                            DiagnosticSink& sink) const;
+  /// Visits the records of the chunk at `chunk_offset` (which must be a Chunk record of
+  /// `chunk_length` bytes, opcode and length included; 0: not checked), as ForEachRecord would.
+  /// For readers that go by the chunk index.
+  bool ForEachRecordInChunk(std::uint64_t chunk_offset, std::uint64_t chunk_length,
+                            const std::function<bool(const RecordAt&)>& visit, DiagnosticSink& sink) const;
 
   const Header& header() const { return header_; }
   const std::optional<Footer>& footer() const { return footer_; }

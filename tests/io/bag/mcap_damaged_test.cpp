@@ -243,6 +243,40 @@ TEST(McapDamaged, AbsurdLengthsAndSizesAreRefusedBeforeAllocating) {
   }
 }
 
+TEST(McapDamaged, AChunkIndexPointingAtTheWrongPlaceIsAnError) {
+  ZMPKIT_SHARED_DATA_OR_SKIP(path, "mcap-conformance/TenMessages/TenMessages-ch-chx-mx.mcap");
+  const Buffer whole = ReadBytes(path);
+  CollectingSink sink;
+  auto file = mcap::McapFile::FromBytes(whole, "test.mcap", {}, sink);
+  ASSERT_TRUE(file) << testing::AllDiagnostics(sink);
+  // The .json: the chunk starts at byte 25 and is 470 bytes long.
+  EXPECT_FALSE(file->ForEachRecordInChunk(25, 471, [](const mcap::RecordAt&) { return true; }, sink));
+  EXPECT_TRUE(testing::HasDiagnostic(sink, Severity::kError, "byte 25: the chunk index says the Chunk record is 471 bytes, it is 470"))
+      << testing::AllDiagnostics(sink);
+  sink.Clear();
+  EXPECT_FALSE(file->ForEachRecordInChunk(8, 0, [](const mcap::RecordAt&) { return true; }, sink));
+  EXPECT_TRUE(testing::HasDiagnostic(sink, Severity::kError, "byte 8: a chunk index points at a Header record, not a Chunk"))
+      << testing::AllDiagnostics(sink);
+  sink.Clear();
+  int records = 0;
+  EXPECT_TRUE(file->ForEachRecordInChunk(25, 470, [&](const mcap::RecordAt&) { return ++records, true; }, sink));
+  EXPECT_EQ(records, 12) << "a Schema, a Channel and ten Messages";
+}
+
+TEST(McapDamaged, ARecordReachingIntoTheFooterIsAnError) {
+  Buffer bytes = McapTestWriter::File("", 1);
+  // DataEnd (13 bytes) sits just before the footer (29) and the magic (8): make it 1 byte longer.
+  const std::size_t data_end = bytes.size() - 8 - 29 - 13;
+  ASSERT_EQ(bytes[data_end], std::byte{0x0F});
+  const std::uint64_t longer = 5;
+  std::memcpy(bytes.data() + data_end + 1, &longer, 8);
+  auto read = ReadAll(bytes);
+  EXPECT_FALSE(read->ok);
+  EXPECT_TRUE(testing::HasDiagnostic(read->sink, Severity::kError, "byte " + std::to_string(data_end) +
+                                                                       ": DataEnd record of 5 bytes runs past the end of the file's records"))
+      << testing::AllDiagnostics(read->sink);
+}
+
 TEST(McapDamaged, AMessageOnAnUndefinedChannelIsAnError) {
   Buffer file = McapTestWriter::Magic();
   McapTestWriter::Buffer header;
