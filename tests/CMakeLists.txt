@@ -143,3 +143,17 @@ add_dependencies(report_cli_test zmpkit_cli)
 target_compile_definitions(report_cli_test PRIVATE
   ZMPKIT_BROWSER_CHECK="${CMAKE_CURRENT_SOURCE_DIR}/reports/browser_check.py"
   ZMPKIT_REPORT_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/report_screenshots")
+
+# io/bag: ROS bags — the MCAP reader on the conformance files, the rosbag2 sample bags and
+# damaged files made by the tests
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(bag_test_zstd REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(bag_test_lz4 REQUIRED IMPORTED_TARGET liblz4)
+find_package(yaml-cpp REQUIRED)  # the rosbag2 samples' metadata.yaml, read independently of zmpkit
+zmpkit_add_test(bag_test SOURCES io/bag/mcap_conformance_test.cpp io/bag/mcap_rosbag2_test.cpp
+  io/bag/mcap_damaged_test.cpp io/bag/ros2msg_test.cpp
+  io/bag/cdr_decoder_test.cpp
+  LIBS nlohmann_json::nlohmann_json yaml-cpp PkgConfig::bag_test_zstd PkgConfig::bag_test_lz4)
+target_include_directories(bag_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/io/bag's private headers
+zmpkit_add_test(bag_info_cli_test SOURCES cli/bag_info_cli_test.cpp LIBS nlohmann_json::nlohmann_json)  # zmpkit info BAG
+add_dependencies(bag_info_cli_test zmpkit_cli)
