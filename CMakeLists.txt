@@ -30,6 +30,7 @@ add_subdirectory(viewer)  # zmpkit view (issue #7): linked by the cli
 add_subdirectory(reports)  # zmpkit_reports: batch reports (zmpkit report)
 add_subdirectory(cli)
 add_subdirectory(samples)
+add_subdirectory(python)  # import zmpkit (issue #22): when pybind11 and the Python headers are found
 
 if(ZMPKIT_BUILD_TESTS)
   enable_testing()

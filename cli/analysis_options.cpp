@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "exit_codes.h"
+#include "zmpkit/analysis/analysis_switches.h"
 #include "zmpkit/io/importer.h"
 
 namespace zmpkit::cli {
@@ -10,22 +11,15 @@ namespace zmpkit::cli {
 void AddMissingJointsOption(CLI::App* command, std::string& policy);  // info.cpp
 
 AnalysisOptions AnalysisCommandLine::Resolved() const {
-  AnalysisOptions resolved = options;
-  resolved.derivatives.lowpass.enabled = !no_lowpass;
-  // A cut-off given on the command line is taken as given; the default scales with the rate.
-  resolved.derivatives.lowpass_scales_with_rate = !lowpass_given;
-  if (base_lowpass_hz > 0.0) {
-    resolved.derivatives.base_lowpass = ButterworthOptions{true, base_lowpass_hz, resolved.derivatives.lowpass.order};
-  } else if (no_base_lowpass) {
-    resolved.derivatives.base_lowpass = ButterworthOptions{false, resolved.derivatives.lowpass.cutoff_hz, 2};
-  }
-  resolved.derivatives.savitzky_golay.enabled = !no_savitzky_golay;
-  resolved.compensate_mass_below_sensor = !no_mass_compensation;
-  if (wrench_lowpass_hz > 0.0) {
-    resolved.wrench_lowpass.enabled = true;
-    resolved.wrench_lowpass.cutoff_hz = wrench_lowpass_hz;
-  }
-  return resolved;
+  AnalysisSwitches switches;
+  switches.no_lowpass = no_lowpass;
+  switches.lowpass_given = lowpass_given;
+  switches.base_lowpass_hz = base_lowpass_hz;
+  switches.no_base_lowpass = no_base_lowpass;
+  switches.no_savitzky_golay = no_savitzky_golay;
+  switches.no_mass_compensation = no_mass_compensation;
+  switches.wrench_lowpass_hz = wrench_lowpass_hz;
+  return ResolveAnalysisOptions(options, switches);
 }
 
 void AddAnalysisOptions(CLI::App* cmd, AnalysisCommandLine& c) {

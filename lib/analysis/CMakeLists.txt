@@ -24,6 +24,7 @@ target_sources(zmpkit_core PRIVATE
   support.cpp
   comparisons.cpp
   analysis.cpp
+  analysis_switches.cpp  # the front ends' on/off switches onto AnalysisOptions (CLI, Python)
   analysis_output.cpp
 )
 target_link_libraries(zmpkit_core PRIVATE nlohmann_json::nlohmann_json)

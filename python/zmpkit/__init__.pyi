@@ -1,0 +1,14 @@
+from ._zmpkit import (
+    Analysis as Analysis,
+    Channel as Channel,
+    Diagnostic as Diagnostic,
+    Model as Model,
+    Trial as Trial,
+    ZmpkitError as ZmpkitError,
+    ZmpkitWarning as ZmpkitWarning,
+    analyze as analyze,
+    import_trial as import_trial,
+    load_model as load_model,
+)
+
+__all__: list[str]
