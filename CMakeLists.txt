@@ -30,7 +30,6 @@ add_subdirectory(viewer)  # zmpkit view (issue #7): linked by the cli
 add_subdirectory(reports)  # zmpkit_reports: batch reports (zmpkit report)
 add_subdirectory(cli)
 add_subdirectory(samples)
-add_subdirectory(python)  # import zmpkit (issue #22): when pybind11 and the Python headers are found
 
 if(ZMPKIT_BUILD_TESTS)
   enable_testing()
@@ -39,6 +38,8 @@ endif()
 if(ZMPKIT_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
+# After enable_testing(): python/tests adds the module's pytest tests to ctest.
+add_subdirectory(python)  # import zmpkit (issue #22): when pybind11 and the Python headers are found
 if(ZMPKIT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
