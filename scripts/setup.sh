@@ -27,6 +27,7 @@ build_packages=(
   libavcodec-dev libavformat-dev libavutil-dev  # H.264 MP4 video (FFmpeg's libraries, libx264)
   libopencv-core-dev libopencv-imgproc-dev      # compositing video frames; PSNR/SSIM of golden images
   libx11-dev                                    # zmpkit view's window (Xlib; viewer/x11_window.cpp only)
+  pybind11-dev python3-dev python3-numpy        # the Python module (import zmpkit): pybind11, the Python headers, numpy arrays
   libgtest-dev libgmock-dev libbenchmark-dev    # configuring: the release preset finds GoogleTest and Benchmark (headers + static libs, small)
 )
 
@@ -38,6 +39,7 @@ test_packages=(
   xvfb xdotool x11-apps                         # tests: the viewer under a virtual X server, keys typed by xdotool, xwd screenshots
   chromium chromium-driver python3              # tests: the report's site checked in headless Chromium (WebDriver, tests/reports/browser_check.py)
   bc time                                       # bench/report_bench.sh: timing the report runs
+  python3-pytest python3-matplotlib             # tests: the Python module's pytest tests; docs/python.md's example plots with matplotlib
 )
 
 packages=("${build_packages[@]}")

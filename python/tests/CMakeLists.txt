@@ -8,6 +8,7 @@ set(ZMPKIT_PYTHON_TESTS
   errors  # exceptions with every diagnostic (the broken corpus), warnings, refused settings
   lifetime  # arrays outliving their Analysis and Trial; read-only views
   threads  # analyses in threads at once
+  docs_example  # docs/python.md's worked example, run as written
 )
 foreach(name IN LISTS ZMPKIT_PYTHON_TESTS)
   add_test(NAME python_${name}
