@@ -224,7 +224,7 @@ void RegisterAnalysis(py::module_& m) {
                              "The analysis of one trial. Series are read-only float64 views of the analysis' own "
                              "buffers (no copy) that keep it alive; records (events, phases, ...) and dicts are "
                              "made at each access.")
-      .def_property_readonly("trial_name", [](const AnalysisHandle& h) { return h.analysis->trial_name; })
+      .def_property_readonly("trial_name", [](const AnalysisHandle& h) { return h.analysis->trial_name; }, "The trial's name")
       .def_property_readonly("dt", [](const AnalysisHandle& h) { return h.analysis->dt; }, "The sample step [s]")
       .def("__len__", [](const AnalysisHandle& h) { return h.analysis->t.size(); })
       .def_property_readonly("t", [](const AnalysisHandle& h) { return Samples(h.analysis, h.analysis->t); },

@@ -137,13 +137,14 @@ void RegisterModel(py::module_& m) {
                           "A robot model: a kinematic tree of links with masses and inertias, joints, force "
                           "sensors and soles (SI units). Lists of joints, links, sensors and soles are dicts, "
                           "made (copied) at each access.")
-      .def_property_readonly("name", [](const ModelHandle& h) { return h.model->name; })
+      .def_property_readonly("name", [](const ModelHandle& h) { return h.model->name; }, "The robot's name")
       .def_property_readonly("source_path", [](const ModelHandle& h) { return h.model->source_path; },
                              "The file it was loaded from")
       .def_property_readonly("total_mass", [](const ModelHandle& h) { return h.model->TotalMass(); }, "[kg]")
       .def_property_readonly("nq", [](const ModelHandle& h) { return h.model->nq(); },
                              "The number of joint coordinates (revolute and prismatic joints): len(q)")
-      .def_property_readonly("floating_base", [](const ModelHandle& h) { return h.model->floating_base(); })
+      .def_property_readonly("floating_base", [](const ModelHandle& h) { return h.model->floating_base(); },
+                             "True when the root moves freely (its pose comes from the trial)")
       .def_property_readonly("joint_names", [](const ModelHandle& h) { return h.model->CoordinateNames(); },
                              "The joint names in q order")
       .def_property_readonly("joints", [](const ModelHandle& h) { return Joints(*h.model); },

@@ -138,13 +138,16 @@ void RegisterTrial(py::module_& m) {
   py::class_<ChannelHandle>(m, "Channel",
                             "One channel of a trial on its time base: what it is (role, qualifier), its frame, "
                             "where it was read, and its values in SI units.")
-      .def_property_readonly("role", [](const ChannelHandle& c) { return std::string(ToString(c.channel->key.role)); })
+      .def_property_readonly("role", [](const ChannelHandle& c) { return std::string(ToString(c.channel->key.role)); },
+                             "What it is: \"joint_positions\", \"foot_force\", ... (docs/formats.md)")
       .def_property_readonly("qualifier", [](const ChannelHandle& c) { return c.channel->key.qualifier; },
                              "The sensor, link or original name it concerns, or \"\"")
       .def_property_readonly("frame", [](const ChannelHandle& c) { return c.channel->frame; },
                              "The frame it is expressed in: \"W\", a sensor name, \"B\", ...")
-      .def_property_readonly("source", [](const ChannelHandle& c) { return c.channel->source; })
-      .def_property_readonly("components", [](const ChannelHandle& c) { return c.channel->series.component_names(); })
+      .def_property_readonly("source", [](const ChannelHandle& c) { return c.channel->source; },
+                             "Where it was read: \"walk.csv: columns 5-7\", ...")
+      .def_property_readonly("components", [](const ChannelHandle& c) { return c.channel->series.component_names(); },
+                             "The components' names, in the order of values' columns")
       .def_property_readonly(
           "units",
           [](const ChannelHandle& c) {
@@ -181,8 +184,8 @@ void RegisterTrial(py::module_& m) {
       });
 
   py::class_<TrialHandle>(m, "Trial", "An imported trial: time base, channels, robot model, settings and the import report.")
-      .def_property_readonly("name", [](const TrialHandle& h) { return h.imported->trial.name(); })
-      .def_property_readonly("path", [](const TrialHandle& h) { return h.path; })
+      .def_property_readonly("name", [](const TrialHandle& h) { return h.imported->trial.name(); }, "The trial's name")
+      .def_property_readonly("path", [](const TrialHandle& h) { return h.path; }, "The path it was imported from, as given")
       .def_property_readonly(
           "t",
           [](const TrialHandle& h) {
@@ -212,7 +215,8 @@ void RegisterTrial(py::module_& m) {
             const TrialSettings& s = h.imported->trial.settings();
             return py::dict(py::arg("gravity") = s.gravity, py::arg("zmp_plane_height") = s.zmp_plane_height,
                             py::arg("fixed_base") = s.fixed_base);
-          })
+          },
+          "gravity [m/s^2], zmp_plane_height [m] (z of the ZMP plane in world), fixed_base")
       .def_property_readonly("report", [](const TrialHandle& h) { return ReportDict(h.imported->report); },
                              "What the import read, dropped, masked and resampled, per file (`zmpkit info`); "
                              "\"text\" is its printed form")

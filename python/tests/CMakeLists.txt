@@ -9,12 +9,14 @@ set(ZMPKIT_PYTHON_TESTS
   lifetime  # arrays outliving their Analysis and Trial; read-only views
   threads  # analyses in threads at once
   docs_example  # docs/python.md's worked example, run as written
+  stubs  # the .pyi name every class, function and member; everything has a docstring
+  install  # cmake --install into a scratch prefix, imported from there by a clean python3
 )
 foreach(name IN LISTS ZMPKIT_PYTHON_TESTS)
   add_test(NAME python_${name}
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python_${name} PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/..;ZMPKIT_CLI=$<TARGET_FILE:zmpkit_cli>;ZMPKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/..;ZMPKIT_CLI=$<TARGET_FILE:zmpkit_cli>;ZMPKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;ZMPKIT_BUILD_DIR=${PROJECT_BINARY_DIR};ZMPKIT_CMAKE=${CMAKE_COMMAND}"
     LABELS python)
 endforeach()

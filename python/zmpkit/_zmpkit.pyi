@@ -19,8 +19,8 @@ class ZmpkitWarning(UserWarning):
 class Diagnostic:
     """One problem or remark about an input: where (0 when not known) and what."""
     @property
-    def severity(self) -> str: ...
-    """"note", "warning" or "error"."""
+    def severity(self) -> str:
+        """"note", "warning" or "error"."""
     @property
     def path(self) -> str: ...
     @property
@@ -39,28 +39,28 @@ class Model:
     @property
     def source_path(self) -> str: ...
     @property
-    def total_mass(self) -> float: ...
-    """[kg]"""
+    def total_mass(self) -> float:
+        """[kg]"""
     @property
-    def nq(self) -> int: ...
-    """The number of joint coordinates: len(q)."""
+    def nq(self) -> int:
+        """The number of joint coordinates: len(q)."""
     @property
     def floating_base(self) -> bool: ...
     @property
-    def joint_names(self) -> list[str]: ...
-    """Joint names in q order."""
+    def joint_names(self) -> list[str]:
+        """Joint names in q order."""
     @property
-    def joints(self) -> list[dict[str, Any]]: ...
-    """name, type, child_link, parent_link, q_index (None for fixed/free), axis, X_PJ (4x4), lower, upper, velocity_limit, effort_limit."""
+    def joints(self) -> list[dict[str, Any]]:
+        """name, type, child_link, parent_link, q_index (None for fixed/free), axis, X_PJ (4x4), lower, upper, velocity_limit, effort_limit."""
     @property
-    def links(self) -> list[dict[str, Any]]: ...
-    """name, parent, mass [kg], p_LLcom (3,) [m], I_Lcom_L (3, 3) [kg m^2]; parents first."""
+    def links(self) -> list[dict[str, Any]]:
+        """name, parent, mass [kg], p_LLcom (3,) [m], I_Lcom_L (3, 3) [kg m^2]; parents first."""
     @property
-    def sensors(self) -> list[dict[str, Any]]: ...
-    """name, type, link, X_LS (4x4), side, wrench_sign."""
+    def sensors(self) -> list[dict[str, Any]]:
+        """name, type, link, X_LS (4x4), side, wrench_sign."""
     @property
-    def soles(self) -> list[dict[str, Any]]: ...
-    """name, link, X_LF (4x4), polygon_F (k, 2) [m], origin, side."""
+    def soles(self) -> list[dict[str, Any]]:
+        """name, link, X_LF (4x4), polygon_F (k, 2) [m], origin, side."""
     def com(self, q: Optional[Sequence[float]] = None, base_pose: Optional[npt.ArrayLike] = None) -> _Float:
         """The whole-body CoM in world (3,) [m] at q (None: zeros) and base pose X_WB (4x4; None: the model's)."""
     def link_poses(self, q: Optional[Sequence[float]] = None,
@@ -85,11 +85,11 @@ class Channel:
     @property
     def units(self) -> list[str]: ...
     @property
-    def values(self) -> _Float: ...
-    """(n, components), NaN where masked: a read-only view (no copy)."""
+    def values(self) -> _Float:
+        """(n, components), NaN where masked: a read-only view (no copy)."""
     @property
-    def valid(self) -> npt.NDArray[np.bool_]: ...
-    """(n, components) validity mask (a copy)."""
+    def valid(self) -> npt.NDArray[np.bool_]:
+        """(n, components) validity mask (a copy)."""
 
 class Trial:
     """An imported trial: time base, channels, model, settings and the import report."""
@@ -98,19 +98,19 @@ class Trial:
     @property
     def path(self) -> str: ...
     @property
-    def t(self) -> _Float: ...
-    """(n,) time [s], a read-only view."""
+    def t(self) -> _Float:
+        """(n,) time [s], a read-only view."""
     def __len__(self) -> int: ...
     @property
-    def channels(self) -> dict[str, Channel]: ...
-    """By key: the role, and ":qualifier" when it has one ("foot_force:lfsensor")."""
+    def channels(self) -> dict[str, Channel]:
+        """By key: the role, and ":qualifier" when it has one ("foot_force:lfsensor")."""
     @property
     def model(self) -> Optional[Model]: ...
     @property
     def settings(self) -> dict[str, Any]: ...
     @property
-    def report(self) -> dict[str, Any]: ...
-    """What the import read, dropped, masked and resampled, per file; "text" is its printed form."""
+    def report(self) -> dict[str, Any]:
+        """What the import read, dropped, masked and resampled, per file; "text" is its printed form."""
     @property
     def diagnostics(self) -> list[Diagnostic]: ...
 
@@ -129,15 +129,15 @@ class Analysis:
     @property
     def t(self) -> _Float: ...
     @property
-    def series(self) -> dict[str, npt.NDArray[Any]]: ...
-    """series.csv's series by name: (n, 2) ZMPs/CoPs, (n, 3) com/com_acc, (n,) fz:/margin:, (n,) bool contact:."""
+    def series(self) -> dict[str, npt.NDArray[Any]]:
+        """series.csv's series by name: (n, 2) ZMPs/CoPs, (n, 3) com/com_acc, (n,) fz:/margin:, (n,) bool contact:."""
     @property
     def series_names(self) -> list[str]: ...
     @property
     def phase(self) -> list[str]: ...
     @property
-    def metrics(self) -> dict[str, Any]: ...
-    """metrics.json as a dict."""
+    def metrics(self) -> dict[str, Any]:
+        """metrics.json as a dict."""
     @property
     def settings(self) -> dict[str, Any]: ...
     @property
