@@ -39,3 +39,9 @@ target_compile_definitions(render3d_bench PRIVATE ZMPKIT_SAMPLES_DIR="${PROJECT_
 add_executable(viewer_bench viewer_bench.cpp)
 target_link_libraries(viewer_bench PRIVATE zmpkit_viewer benchmark::benchmark)
 target_compile_definitions(viewer_bench PRIVATE ZMPKIT_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+
+# Python against C++ (issue #22): the C++ half of bench/python_analyze_bench.py, which times
+# zmpkit.analyze and zmpkit::Analyze on the same exported bench trial in one run.
+add_executable(python_analyze_bench python_analyze_bench.cpp walking_trial.cpp)
+target_link_libraries(python_analyze_bench PRIVATE zmpkit::core)
+target_compile_definitions(python_analyze_bench PRIVATE ZMPKIT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

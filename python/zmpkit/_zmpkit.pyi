@@ -20,7 +20,7 @@ class Diagnostic:
     """One problem or remark about an input: where (0 when not known) and what."""
     @property
     def severity(self) -> str:
-        """"note", "warning" or "error"."""
+        """One of "note", "warning", "error"."""
     @property
     def path(self) -> str: ...
     @property
