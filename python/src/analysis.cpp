@@ -2,6 +2,8 @@
 // settings as keyword arguments (resolved by analysis_switches.h, checked by CheckAnalysisOptions),
 // every series as a view of the analysis' buffers, the metrics as metrics.json's dict.
 
+#include <algorithm>
+
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
@@ -15,7 +17,7 @@ namespace {
 struct AnalysisHandle {
   std::shared_ptr<const ZmpAnalysis> analysis;
   std::vector<Diagnostic> diagnostics;
-  py::object metrics;  // metrics.json's dict, made on first use
+  std::string metrics_json;  // metrics.json's text, made on first use
 };
 
 // The series with the names series.csv's columns give them (the part before ".x [m]" or " [N]").
@@ -53,15 +55,23 @@ py::dict Series(const std::shared_ptr<const ZmpAnalysis>& a) {
   return out;
 }
 
-const py::object& Metrics(AnalysisHandle& h) {
-  if (!h.metrics) h.metrics = py::module_::import("json").attr("loads")(MetricsJson(*h.analysis));
-  return h.metrics;
+// A fresh dict at each call (the caller may change it); the library's JSON text is made once.
+py::object Metrics(AnalysisHandle& h) {
+  if (h.metrics_json.empty()) h.metrics_json = MetricsJson(*h.analysis);
+  return py::module_::import("json").attr("loads")(h.metrics_json);
 }
 
+// One entry of metrics.json, fetched while its dict is alive (an accessor into a temporary would dangle).
+py::object Entry(AnalysisHandle& h, const char* key) {
+  const py::object metrics = Metrics(h);
+  return metrics[key];
+}
+
+// Every foot's events sorted by time with the comparison events.csv's writer uses, so the order is the same.
 py::list Events(const ZmpAnalysis& a) {
   std::vector<ContactEvent> events;
   for (const FootAnalysis& foot : a.feet) events.insert(events.end(), foot.events.begin(), foot.events.end());
-  std::stable_sort(events.begin(), events.end(), [](const ContactEvent& x, const ContactEvent& y) { return x.time_s < y.time_s; });
+  std::sort(events.begin(), events.end(), [](const ContactEvent& x, const ContactEvent& y) { return x.time_s < y.time_s; });
   py::list out;
   for (const ContactEvent& e : events) {
     out.append(py::dict(py::arg("time_s") = e.time_s, py::arg("sample") = e.sample,
@@ -181,7 +191,7 @@ AnalysisHandle AnalyzeTrial(const TrialHandle& trial, const Keywords& keywords) 
   }
   if (!analysis) RaiseWithDiagnostics("cannot analyse the trial " + trial.path, sink.diagnostics());
   EmitWarnings(sink.diagnostics());
-  return AnalysisHandle{std::make_shared<const ZmpAnalysis>(std::move(*analysis)), sink.diagnostics(), py::object()};
+  return AnalysisHandle{std::make_shared<const ZmpAnalysis>(std::move(*analysis)), sink.diagnostics(), std::string()};
 }
 
 std::string AnalyzeDoc() {
@@ -246,14 +256,14 @@ void RegisterAnalysis(py::module_& m) {
           },
           "The phase per sample (\"flight\", \"single_left\", \"single_right\", \"double\"): a list, copied")
       .def_property_readonly("metrics", [](AnalysisHandle& h) { return Metrics(h); },
-                             "metrics.json as a dict (the library's writer, parsed once)")
-      .def_property_readonly("settings", [](AnalysisHandle& h) { return Metrics(h)["settings"]; },
+                             "metrics.json as a dict: the library's JSON writer's text (made once) parsed into a new dict at each access")
+      .def_property_readonly("settings", [](AnalysisHandle& h) { return Entry(h, "settings"); },
                              "metrics[\"settings\"]: every setting that shaped the numbers")
-      .def_property_readonly("comparisons", [](AnalysisHandle& h) { return Metrics(h)["comparisons"]; },
+      .def_property_readonly("comparisons", [](AnalysisHandle& h) { return Entry(h, "comparisons"); },
                              "metrics[\"comparisons\"]: RMS, max, bias, lag of series pairs, overall and per phase")
-      .def_property_readonly("checks", [](AnalysisHandle& h) { return Metrics(h)["sanity"]; },
+      .def_property_readonly("checks", [](AnalysisHandle& h) { return Entry(h, "sanity"); },
                              "metrics[\"sanity\"]: the sanity checks, each name, passed, value, detail")
-      .def_property_readonly("counts", [](AnalysisHandle& h) { return Metrics(h)["counts"]; },
+      .def_property_readonly("counts", [](AnalysisHandle& h) { return Entry(h, "counts"); },
                              "metrics[\"counts\"]: undefined samples per series, per foot")
       .def_property_readonly("events", [](const AnalysisHandle& h) { return Events(*h.analysis); },
                              "Touchdowns and lift-offs in time order (events.csv): time_s, sample, foot, event")

@@ -62,3 +62,11 @@ def test_undefined_is_nan_never_zero(walk4):
         assert int(np.isnan(values).any(axis=1).sum()) == undefined, name
     # The feet's CoPs are undefined in swing: some NaN must be there for this test to mean something.
     assert counts["cop_exact:lfsensor"] > 0
+
+
+def test_dicts_are_the_callers_to_change(walk4):
+    analysis = zmpkit.analyze(walk4)
+    metrics = analysis.metrics
+    metrics["settings"]["dt_s"] = -1.0
+    assert analysis.metrics["settings"]["dt_s"] == analysis.dt
+    assert analysis.settings["dt_s"] == analysis.dt
