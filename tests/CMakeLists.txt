@@ -77,7 +77,7 @@ zmpkit_add_test(sim_test SOURCES sim/leg_ik_test.cpp sim/preview_control_test.cp
 zmpkit_add_test(analysis_blocks_test SOURCES analysis/filters_test.cpp analysis/contact_test.cpp
   analysis/phases_test.cpp analysis/polygon_test.cpp analysis/metrics_test.cpp analysis/sincos_test.cpp
   analysis/kinematics_lanes_test.cpp analysis/sweep_test.cpp analysis/sole_polygons_test.cpp
-  analysis/polygon_lanes_test.cpp analysis/jumps_test.cpp)
+  analysis/polygon_lanes_test.cpp analysis/jumps_test.cpp analysis/analysis_switches_test.cpp)
 target_include_directories(analysis_blocks_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/analysis' private headers
 zmpkit_add_test(analysis_test SOURCES analysis/reference_zmp_test.cpp analysis/actual_zmp_test.cpp
   analysis/actual_zmp_lanes_test.cpp analysis/analysis_test.cpp analysis/ground_truth_test.cpp
