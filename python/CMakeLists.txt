@@ -31,18 +31,24 @@ pybind11_add_module(zmpkit_python MODULE
   src/model.cpp  # load_model, Model
   src/trial.cpp  # import_trial, Trial, Channel
   src/analysis.cpp  # analyze, Analysis
+  src/figures.cpp  # figures, Figure (zmpkit::render)
 )
 set_target_properties(zmpkit_python PROPERTIES
   OUTPUT_NAME _zmpkit
   LIBRARY_OUTPUT_DIRECTORY ${ZMPKIT_PYTHON_PACKAGE_DIR})
-target_link_libraries(zmpkit_python PRIVATE zmpkit::core zmpkit_build_flags)
+target_link_libraries(zmpkit_python PRIVATE zmpkit::core zmpkit::render zmpkit_build_flags)
 
-# The pure-Python part of the package, copied beside the extension at build time.
+# The pure-Python part of the package, copied beside the extension whenever one of them changes.
 set(ZMPKIT_PYTHON_FILES __init__.py __init__.pyi _zmpkit.pyi py.typed)
+set(zmpkit_python_copies)
 foreach(file IN LISTS ZMPKIT_PYTHON_FILES)
-  add_custom_command(TARGET zmpkit_python POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/zmpkit/${file} ${ZMPKIT_PYTHON_PACKAGE_DIR}/${file})
+  add_custom_command(OUTPUT ${ZMPKIT_PYTHON_PACKAGE_DIR}/${file}
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/zmpkit/${file} ${ZMPKIT_PYTHON_PACKAGE_DIR}/${file}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/zmpkit/${file})
+  list(APPEND zmpkit_python_copies ${ZMPKIT_PYTHON_PACKAGE_DIR}/${file})
 endforeach()
+add_custom_target(zmpkit_python_files ALL DEPENDS ${zmpkit_python_copies})
+add_dependencies(zmpkit_python zmpkit_python_files)
 
 # Installed where Debian's python3 looks: PREFIX/lib/python3.X/dist-packages (on sys.path for the
 # prefixes /usr/local and /usr; for another prefix, PYTHONPATH names it, docs/python.md).

@@ -14,12 +14,6 @@
 namespace zmpkit::python {
 namespace {
 
-struct AnalysisHandle {
-  std::shared_ptr<const ZmpAnalysis> analysis;
-  std::vector<Diagnostic> diagnostics;
-  std::string metrics_json;  // metrics.json's text, made on first use
-};
-
 // The series with the names series.csv's columns give them (the part before ".x [m]" or " [N]").
 py::array Zmp(const std::shared_ptr<const ZmpAnalysis>& a, const SeriesRows& p) {
   // Row-major 2 x n (or 3 x n): sample k's x at k, its y at n + k.

@@ -10,6 +10,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include "zmpkit/analysis/analysis.h"
 #include "zmpkit/core/diagnostics.h"
 #include "zmpkit/core/frames.h"
 #include "zmpkit/io/importer.h"
@@ -43,6 +44,13 @@ struct TrialHandle {
   std::vector<Diagnostic> diagnostics;
 };
 
+/// zmpkit.Analysis: an analysis, shared with the arrays viewing its series.
+struct AnalysisHandle {
+  std::shared_ptr<const ZmpAnalysis> analysis;
+  std::vector<Diagnostic> diagnostics;
+  std::string metrics_json;  ///< metrics.json's text, made on first use
+};
+
 /// zmpkit.ZmpkitError and zmpkit.ZmpkitWarning, made in module.cpp.
 py::handle ErrorType();
 py::handle WarningType();
@@ -56,5 +64,6 @@ void RegisterDiagnostics(py::module_& m);
 void RegisterModel(py::module_& m);
 void RegisterTrial(py::module_& m);
 void RegisterAnalysis(py::module_& m);
+void RegisterFigures(py::module_& m);
 
 }  // namespace zmpkit::python

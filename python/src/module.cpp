@@ -1,5 +1,5 @@
 // The `zmpkit._zmpkit` extension: pybind11 bindings over zmpkit::core, one file per area
-// (model.cpp, trial.cpp, analysis.cpp). The `zmpkit` package (python/zmpkit/__init__.py) re-exports it.
+// (model.cpp, trial.cpp, analysis.cpp, figures.cpp). The `zmpkit` package (python/zmpkit/__init__.py) re-exports it.
 
 #include "bindings.h"
 
@@ -32,4 +32,5 @@ PYBIND11_MODULE(_zmpkit, m) {
   zp::RegisterModel(m);
   zp::RegisterTrial(m);
   zp::RegisterAnalysis(m);
+  zp::RegisterFigures(m);
 }

@@ -9,6 +9,7 @@ set(ZMPKIT_PYTHON_TESTS
   lifetime  # arrays outliving their Analysis and Trial; read-only views
   threads  # analyses in threads at once
   docs_example  # docs/python.md's worked example, run as written
+  figures  # the 2-D figure set against zmpkit figures' files, byte for byte; Figure's PNG for notebooks
   stubs  # the .pyi name every class, function and member; everything has a docstring
   install  # cmake --install into a scratch prefix, imported from there by a clean python3
 )

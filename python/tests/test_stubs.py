@@ -32,7 +32,7 @@ def test_stubs_name_every_class_function_and_member():
     for name in top:
         runtime = getattr(_zmpkit, name)
         if inspect.isclass(runtime) and name in members and not issubclass(runtime, BaseException):
-            assert set(public(runtime)) == members[name] - {"__len__"}, name
+            assert set(public(runtime)) == {m for m in members[name] if not m.startswith("_")}, name
 
 
 def test_everything_has_a_docstring():

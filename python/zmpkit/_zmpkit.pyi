@@ -172,3 +172,26 @@ def analyze(trial: Trial, *, lowpass_hz: Optional[float] = None, lowpass_order: 
             max_lag: Optional[float] = None, max_logged_link_rms: Optional[float] = None) -> Analysis:
     """Analyses a trial (zmpkit analyze); each keyword is the CLI option of that name, None its default.
     Raises ValueError for a refused setting, ZmpkitError for a trial that cannot be analysed."""
+
+class Figure:
+    """One figure of the set, as data; drawn by the library's renderer on demand."""
+    @property
+    def name(self) -> str:
+        """The file stem: "fig3_reference_zmp", ..."""
+    @property
+    def csv(self) -> str:
+        """The numbers behind it, as the CSV zmpkit figures writes."""
+    def png(self, dpi: float = 100.0) -> bytes:
+        """The figure as PNG bytes."""
+    def svg(self) -> bytes:
+        """The figure as SVG bytes."""
+    def pdf(self) -> bytes:
+        """The figure as PDF bytes."""
+    def save(self, path: _Path, dpi: float = 300.0) -> None:
+        """Draws it to path, the format by its extension (.png, .pdf, .svg)."""
+    def _repr_png_(self) -> bytes: ...
+
+def figures(analysis: Analysis, out: Optional[_Path] = None, *, formats: Sequence[str] = ("png", "pdf", "svg"),
+            dpi: float = 300.0, column: str = "single",
+            window: Optional[tuple[float, float]] = None) -> dict[str, Figure]:
+    """The 2-D figure set (zmpkit figures without Fig.1) by name; with out, also written there as the CLI writes it."""
