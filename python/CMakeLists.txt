@@ -32,11 +32,14 @@ pybind11_add_module(zmpkit_python MODULE
   src/trial.cpp  # import_trial, Trial, Channel
   src/analysis.cpp  # analyze, Analysis
   src/figures.cpp  # figures, Figure (zmpkit::render)
+  src/report.cpp  # report (zmpkit::reports)
 )
 set_target_properties(zmpkit_python PROPERTIES
   OUTPUT_NAME _zmpkit
   LIBRARY_OUTPUT_DIRECTORY ${ZMPKIT_PYTHON_PACKAGE_DIR})
-target_link_libraries(zmpkit_python PRIVATE zmpkit::core zmpkit::render zmpkit_build_flags)
+target_link_libraries(zmpkit_python PRIVATE zmpkit::core zmpkit::render zmpkit::reports zmpkit_build_flags)
+# The CLI's version: reports made from Python and from `zmpkit report` reuse each other's results.
+target_compile_definitions(zmpkit_python PRIVATE ZMPKIT_VERSION="${PROJECT_VERSION}")
 
 # The pure-Python part of the package, copied beside the extension whenever one of them changes.
 set(ZMPKIT_PYTHON_FILES __init__.py __init__.pyi _zmpkit.pyi py.typed)

@@ -65,5 +65,6 @@ void RegisterModel(py::module_& m);
 void RegisterTrial(py::module_& m);
 void RegisterAnalysis(py::module_& m);
 void RegisterFigures(py::module_& m);
+void RegisterReport(py::module_& m);
 
 }  // namespace zmpkit::python

@@ -1,5 +1,5 @@
 // The `zmpkit._zmpkit` extension: pybind11 bindings over zmpkit::core, one file per area
-// (model.cpp, trial.cpp, analysis.cpp, figures.cpp). The `zmpkit` package (python/zmpkit/__init__.py) re-exports it.
+// (model.cpp, trial.cpp, analysis.cpp, figures.cpp, report.cpp). The `zmpkit` package (python/zmpkit/__init__.py) re-exports it.
 
 #include "bindings.h"
 
@@ -33,4 +33,5 @@ PYBIND11_MODULE(_zmpkit, m) {
   zp::RegisterTrial(m);
   zp::RegisterAnalysis(m);
   zp::RegisterFigures(m);
+  zp::RegisterReport(m);
 }

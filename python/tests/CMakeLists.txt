@@ -10,6 +10,7 @@ set(ZMPKIT_PYTHON_TESTS
   threads  # analyses in threads at once
   docs_example  # docs/python.md's worked example, run as written
   figures  # the 2-D figure set against zmpkit figures' files, byte for byte; Figure's PNG for notebooks
+  report  # batch reports: the CLI's metrics tables, progress per trial, results the CLI reuses
   stubs  # the .pyi name every class, function and member; everything has a docstring
   install  # cmake --install into a scratch prefix, imported from there by a clean python3
 )

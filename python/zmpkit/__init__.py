@@ -22,6 +22,7 @@ from ._zmpkit import (
     figures,
     import_trial,
     load_model,
+    report,
 )
 
 __all__ = [
@@ -37,4 +38,5 @@ __all__ = [
     "figures",
     "import_trial",
     "load_model",
+    "report",
 ]

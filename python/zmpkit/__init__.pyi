@@ -11,6 +11,7 @@ from ._zmpkit import (
     figures as figures,
     import_trial as import_trial,
     load_model as load_model,
+    report as report,
 )
 
 __all__: list[str]

@@ -1,7 +1,7 @@
 """Type stubs of zmpkit's compiled extension (python/src/*.cpp)."""
 
 import os
-from typing import Any, Optional, Sequence, Union
+from typing import Any, Callable, Optional, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -195,3 +195,8 @@ def figures(analysis: Analysis, out: Optional[_Path] = None, *, formats: Sequenc
             dpi: float = 300.0, column: str = "single",
             window: Optional[tuple[float, float]] = None) -> dict[str, Figure]:
     """The 2-D figure set (zmpkit figures without Fig.1) by name; with out, also written there as the CLI writes it."""
+
+def report(trials: Sequence[_Path] = (), out: _Path = "report", *, batch: Optional[_Path] = None,
+           jobs: Optional[int] = None, force: bool = False,
+           progress: Optional[Callable[[dict[str, Any]], None]] = None) -> dict[str, Any]:
+    """A batch report (zmpkit report) of the trials or a batch file into out; progress is called per trial."""
