@@ -38,6 +38,8 @@ endif()
 if(ZMPKIT_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
+# After enable_testing(): python/tests adds the module's pytest tests to ctest.
+add_subdirectory(python)  # import zmpkit (issue #22): when pybind11 and the Python headers are found
 if(ZMPKIT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

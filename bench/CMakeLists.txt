@@ -47,3 +47,9 @@ pkg_check_modules(bench_lz4 REQUIRED IMPORTED_TARGET liblz4)
 add_executable(bag_bench bag_bench.cpp)
 target_include_directories(bag_bench PRIVATE ${PROJECT_SOURCE_DIR}/lib ${PROJECT_SOURCE_DIR}/tests)  # lib/io/bag; the tests' MCAP writer
 target_link_libraries(bag_bench PRIVATE zmpkit::core benchmark::benchmark PkgConfig::bench_zstd PkgConfig::bench_lz4)
+
+# Python against C++ (issue #22): the C++ half of bench/python_analyze_bench.py, which times
+# zmpkit.analyze and zmpkit::Analyze on the same exported bench trial in one run.
+add_executable(python_analyze_bench python_analyze_bench.cpp walking_trial.cpp)
+target_link_libraries(python_analyze_bench PRIVATE zmpkit::core)
+target_compile_definitions(python_analyze_bench PRIVATE ZMPKIT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
