@@ -247,6 +247,7 @@ Figure WithRangesFixed(const Figure& figure) {
     fixed.panels[p].x_max = r.x.hi;
     fixed.panels[p].y_min = r.y.lo;
     fixed.panels[p].y_max = r.y.hi;
+    fixed.panels[p].y_range_may_grow = false;  // fixed means fixed: no second legend headroom
   }
   return fixed;
 }
