@@ -5,6 +5,11 @@ find_package(FastFloat REQUIRED)
 
 target_sources(zmpkit_core PRIVATE
   assemble.cpp
+  c3d/data.cpp  # c3d/: the C3D binary reader (header, parameters, data) and force plates
+  c3d/force_plates.cpp
+  c3d/header.cpp
+  c3d/parameters.cpp
+  c3d_importer.cpp
   delimited_importer.cpp
   export.cpp
   finish.cpp

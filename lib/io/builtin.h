@@ -13,5 +13,6 @@ std::unique_ptr<Importer> MakeHrpsysSeqplayImporter();
 std::unique_ptr<Importer> MakeHrpsysDataLoggerImporter();
 std::unique_ptr<Importer> MakeOpenHrpLogImporter();
 std::unique_ptr<Importer> MakeGrxuiCsvImporter();
+std::unique_ptr<Importer> MakeC3dImporter();
 
 }  // namespace zmpkit::io

@@ -82,6 +82,7 @@ void RegisterBuiltinImporters(ImporterRegistry& registry) {
   registry.Add(io::MakeHrpsysDataLoggerImporter());
   registry.Add(io::MakeOpenHrpLogImporter());
   registry.Add(io::MakeGrxuiCsvImporter());
+  registry.Add(io::MakeC3dImporter());
 }
 
 const ImporterRegistry& BuiltinImporters() {

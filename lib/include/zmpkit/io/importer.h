@@ -37,6 +37,9 @@ struct ImportOptions {
   /// > 0: an irregular time base whose stamps all lie within this of a uniform grid (fitted by least
   /// squares) is shifted onto that grid instead of resampled [s]; otherwise it is resampled.
   double time_jitter_tolerance_s{0.0};
+  /// C3D force plates: a plate's CoP and free moment are undefined (NaN, masked) where its normal
+  /// force is below this [N] (formats.md §6.4: sources use 5-20 N); its wrench is kept regardless.
+  double plate_cop_min_force_n{10.0};
   /// A model already loaded (a manifest's, with its sensor and sole overrides): used instead of
   /// loading `model`.
   std::shared_ptr<const RobotModel> loaded_model;
