@@ -1,7 +1,8 @@
 // c3d: a C3D motion-capture file (lib/io/c3d/ decodes it) as a Trial. What goes where
 // (docs/formats.md, "C3D"):
 //   - each force plate N: foot_force:plateN and foot_moment:plateN, the wrench on the subject in
-//     the lab frame (frame "W": moment about the lab origin), other:plateN_cop (the CoP, masked
+//     the lab frame (frame "W": moment about the lab origin; the plate's calibrated reading, the ground
+//     reaction as BTK and ezc3d take it), other:plateN_cop (the CoP, masked
 //     below ImportOptions::plate_cop_min_force_n) and other:plateN_free_moment;
 //   - every analog channel: other:analog:<label>, scaled, in the file's units (ANALOG:UNITS);
 //   - every point: other:marker:<label> [m]; a point named CentreOfMass/CenterOfMass/CoM:
@@ -245,7 +246,13 @@ class C3dImporter final : public Importer {
       add(Role::kFootMoment, q, s.moment_W);
       add(Role::kOther, q + "_cop", s.cop_W);
       add(Role::kOther, q + "_free_moment", s.free_moment_W);
-      report.notes.push_back(fmt::format("force plate {} (TYPE {}): wrench on the subject (the plate's reading negated) in "
+      if (s.peak_fz_W < 0) {
+        sink.Warning(where, 0, 0, fmt::format("force plate {}: its largest vertical force, {:.1f} N, points down in the lab: "
+                                              "the file may hold the force on the plate rather than the ground reaction; "
+                                              "kept as recorded",
+                                              plate.number, s.peak_fz_W));
+      }
+      report.notes.push_back(fmt::format("force plate {} (TYPE {}): the ground reaction wrench in "
                                          "the lab frame, moment about the lab origin; CoP and free moment masked in {} of "
                                          "{} samples where |Fz| < {:g} N",
                                          plate.number, plate.type, s.cop_masked, analog_samples, options.plate_cop_min_force_n));

@@ -211,15 +211,15 @@ PlateSeries ComputePlateSeries(const ForcePlate& plate, const Eigen::MatrixXd& a
     for (std::size_t c = 0; c < plate.channels.size(); ++c) v[c] = analog(static_cast<Eigen::Index>(plate.channels[c]), k);
     Eigen::Vector3d F_P, M_P;
     PlateWrenchAtCentre(plate, v, F_P, M_P);
-    // On the subject: the plate's measurement negated.
-    const Eigen::Vector3d F_W = -(R * F_P);
+    const Eigen::Vector3d F_W = R * F_P;
     out.force_W.col(k) = F_W;
-    out.moment_W.col(k) = -(R * M_P) + centre.cross(F_W);
+    out.moment_W.col(k) = R * M_P + centre.cross(F_W);
+    if (std::isfinite(F_W.z()) && std::abs(F_W.z()) > std::abs(out.peak_fz_W)) out.peak_fz_W = F_W.z();
     if (std::abs(F_P.z()) >= min_force_n && std::isfinite(F_P.z())) {
       const Eigen::Vector3d cop_P(-M_P.y() / F_P.z(), M_P.x() / F_P.z(), 0.0);
       const double tz = M_P.z() - (cop_P.x() * F_P.y() - cop_P.y() * F_P.x());
       out.cop_W.col(k) = R * cop_P + centre;
-      out.free_moment_W.col(k) = -(R * Eigen::Vector3d(0, 0, tz));
+      out.free_moment_W.col(k) = R * Eigen::Vector3d(0, 0, tz);
     } else {
       out.cop_W.col(k).setConstant(kNaN);
       out.free_moment_W.col(k).setConstant(kNaN);

@@ -8,8 +8,9 @@
 // The plate frame comes from CORNERS (x = c1 - c2, y = c1 - c4, z = x × y, re-orthogonalised),
 // its origin at the corners' mean (the surface centre); ORIGIN is the vector from the transducer
 // origin to that centre in plate coordinates, its sign turned so that z <= 0.
-// The plate measures the force the subject applies to it; zmpkit keeps the wrench on the subject
-// (the ground reaction, +z up when standing): every output here is that, negated once.
+// The plate's calibrated channels, turned into the lab frame, are the ground reaction on the subject
+// (+z up when standing on it), as BTK's GroundReactionWrenchFilter and ezc3d take them: kept as they
+// are, not negated. The importer warns when a plate's largest vertical force points down.
 
 #include <cstddef>
 #include <string>
@@ -40,11 +41,12 @@ std::vector<ForcePlate> ReadForcePlates(const C3dFile& file, double length_to_m,
 
 /// A plate's samples in the lab frame, on the analog time base (one column per sample).
 struct PlateSeries {
-  Eigen::Matrix3Xd force_W;        ///< on the subject [N]
+  Eigen::Matrix3Xd force_W;        ///< the ground reaction on the subject [N]
   Eigen::Matrix3Xd moment_W;       ///< on the subject about the lab origin [N·m]
   Eigen::Matrix3Xd cop_W;          ///< [m]; NaN where |Fz| (plate normal) < min_force
   Eigen::Matrix3Xd free_moment_W;  ///< on the subject about the CoP, along the plate normal [N·m]; NaN with the CoP
   std::size_t cop_masked{0};
+  double peak_fz_W{0.0};           ///< the lab-vertical force of largest magnitude, with its sign [N]
 };
 
 /// Rotation plate -> lab from the corners (columns: plate x, y, z in the lab).
