@@ -63,7 +63,7 @@ zmpkit_add_test(io_test SOURCES io/text_table_test.cpp io/hrpsys_test.cpp io/csv
   io/openhrp_log_test.cpp io/broken_corpus_test.cpp io/manifest_strict_test.cpp io/time_base_test.cpp)
 target_include_directories(io_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/io's private headers
 # C3D: the c3d.org samples, the plate formulas against closed forms, byte orders and corrupt files
-zmpkit_add_test(c3d_test SOURCES io/c3d_real_test.cpp)
+zmpkit_add_test(c3d_test SOURCES io/c3d_real_test.cpp io/c3d_plate_test.cpp io/c3d_reader_test.cpp)
 target_include_directories(c3d_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/io/c3d's private headers
 zmpkit_add_test(io_cli_test SOURCES cli/io_cli_test.cpp)
 add_dependencies(io_cli_test zmpkit_cli)
