@@ -88,7 +88,9 @@ void AddEvents(const C3dFile& file, std::vector<std::string>& notes) {
   const c3d::Parameter* contexts = file.Find("EVENT", "CONTEXTS");
   const c3d::Parameter* used = file.Find("EVENT", "USED");
   std::size_t n = times->numbers.size() / 2;
-  if (used && !used->numbers.empty() && used->numbers[0] >= 0) n = std::min(n, static_cast<std::size_t>(used->numbers[0]));
+  if (used && !used->numbers.empty() && used->numbers[0] >= 0 && used->numbers[0] <= 65535) {
+    n = std::min(n, static_cast<std::size_t>(used->numbers[0]));
+  }
   for (std::size_t i = 0; i < n; ++i) {
     // TIMES is 2 x USED: minutes, then seconds.
     const double t = 60.0 * times->numbers[2 * i] + times->numbers[2 * i + 1];
@@ -186,7 +188,7 @@ class C3dImporter final : public Importer {
       return std::nullopt;
     }
     const double point_step = 1.0 / file.point_rate_hz;
-    const double t0 = static_cast<double>(file.first_frame - 1) * point_step;
+    const double t0 = (static_cast<double>(file.first_frame) - 1.0) * point_step;  // frame 1 at t = 0
 
     // Points, on the frame stamps.
     Stream points;

@@ -38,7 +38,10 @@ std::vector<std::string> Labels(C3dFile& file, std::string_view group, std::size
     if (labels[i].empty()) labels[i] = fmt::format("{}{}", stem, i + 1), ++generated;
   }
   labels.resize(n);
-  if (generated) file.notes.push_back(fmt::format("{}:LABELS names {} of {} {}s; the others are named {}<n>", group, n - generated, n, stem, stem));
+  if (generated) {
+    file.notes.push_back(fmt::format("{}:LABELS names {} of {} {}s; the others are named {}<n>", group, n - generated, n,
+                                     stem == std::string_view("analog") ? "channel" : stem, stem));
+  }
   return labels;
 }
 
@@ -75,10 +78,10 @@ void ReadData(const Bytes& bytes, C3dFile& file) {
   // (two 16-bit words each, low word first).
   const std::vector<double> start = Numbers(file, "TRIAL", "ACTUAL_START_FIELD");
   const std::vector<double> stop = Numbers(file, "TRIAL", "ACTUAL_END_FIELD");
+  // Integer parameters hold int16 values: a word above 32767 reads back negative.
+  const auto word = [](double v) { return v >= -32768 && v <= 65535 ? static_cast<std::size_t>(v < 0 ? v + 65536 : v) : 0u; };
   if (start.size() >= 2 && stop.size() >= 2) {
-    const auto field = [](const std::vector<double>& w) {
-      return static_cast<std::size_t>(static_cast<std::uint16_t>(w[0])) + 65536u * static_cast<std::uint16_t>(w[1]);
-    };
+    const auto field = [&](const std::vector<double>& w) { return word(w[0]) + 65536u * word(w[1]); };
     const std::size_t a = field(start), b = field(stop);
     if (b >= a && (b != h.last_frame || a != h.first_frame)) {
       file.first_frame = a;
@@ -101,7 +104,7 @@ void ReadData(const Bytes& bytes, C3dFile& file) {
   std::size_t data_block = h.data_block;
   if (data_block == 0) {
     const std::vector<double> d = Numbers(file, "POINT", "DATA_START");
-    if (!d.empty() && d[0] > 0) data_block = static_cast<std::size_t>(static_cast<std::uint16_t>(d[0]));
+    if (!d.empty() && d[0] >= 1 && d[0] <= 65535) data_block = static_cast<std::size_t>(d[0]);
   }
   if (data_block == 0) throw ParseError(16, "the header's data block (word 9) is 0 and POINT:DATA_START is absent");
   const std::size_t width = file.real ? 4 : 2;

@@ -63,7 +63,11 @@ std::vector<ForcePlate> ReadForcePlates(const C3dFile& file, double length_to_m,
                                         std::vector<std::string>& notes, std::vector<std::string>& warnings) {
   std::vector<ForcePlate> plates;
   const Parameter* used = file.Find("FORCE_PLATFORM", "USED");
-  if (!used || used->numbers.empty() || used->numbers[0] <= 0) return plates;
+  // Every number converted to an integer is range-checked first (a float NaN or 1e30 cast is undefined).
+  if (!used || used->numbers.empty() || !(used->numbers[0] >= 1)) return plates;
+  if (!(used->numbers[0] <= 255)) {
+    throw ParseError(used->offset, fmt::format("FORCE_PLATFORM:USED is {}; expected at most 255 plates", used->numbers[0]));
+  }
   const auto n = static_cast<std::size_t>(used->numbers[0]);
   const auto numbers = [&](const char* name) {
     const Parameter* p = file.Find("FORCE_PLATFORM", name);
@@ -85,9 +89,9 @@ std::vector<ForcePlate> ReadForcePlates(const C3dFile& file, double length_to_m,
   for (std::size_t i = 0; i < n; ++i) {
     ForcePlate plate;
     plate.number = static_cast<int>(i + 1);
-    plate.type = static_cast<int>(types[i]);
+    plate.type = types[i] >= 1 && types[i] <= 4 ? static_cast<int>(types[i]) : 0;
     if (plate.type < 1 || plate.type > 4) {
-      warnings.push_back(fmt::format("force plate {} is of TYPE {}; zmpkit reads TYPE 1 to 4: left out", plate.number, plate.type));
+      warnings.push_back(fmt::format("force plate {} is of TYPE {}; zmpkit reads TYPE 1 to 4: left out", plate.number, types[i]));
       continue;
     }
     const std::size_t count = plate.type == 3 ? 8 : 6;
