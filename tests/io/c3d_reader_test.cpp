@@ -131,6 +131,39 @@ TEST(C3dReader, YUpLabIsTurnedToZUpWithANote) {
   EXPECT_NE(DescribeReport(t->report).find("+Y is up"), std::string::npos);
 }
 
+TEST(C3dReader, APlateInTheXzPlaneMeansAYUpLabAndItsForceEndsUpAlongZ) {
+  C3dTestFile f;
+  f.points = 0, f.frames = 2, f.channels = 6, f.samples_per_frame = 1;
+  // Fx Fy Fz Mx My Mz = 0 0 500 N, 0 0 0: a push along the plate's normal at its centre.
+  f.analog = {0, 0, 500, 0, 0, 0, 0, 0, 500, 0, 0, 0};
+  f.params = {{"ANALOG", "SCALE", 4, {6}, {1, 1, 1, 1, 1, 1}, {}},
+              {"ANALOG", "OFFSET", 2, {6}, {0, 0, 0, 0, 0, 0}, {}},
+              {"ANALOG", "GEN_SCALE", 4, {}, {1}, {}},
+              {"ANALOG", "UNITS", -1, {3, 6}, {}, {"N", "N", "N", "Nmm", "Nmm", "Nmm"}},
+              {"FORCE_PLATFORM", "USED", 2, {}, {1}, {}},
+              {"FORCE_PLATFORM", "TYPE", 2, {1}, {2}, {}},
+              // the floor is the file's x-z plane: plate x = +x, plate y = -z, plate z = x × y = +y (up)
+              {"FORCE_PLATFORM", "CORNERS", 4, {3, 4, 1}, {400, 0, 0, 0, 0, 0, 0, 0, 600, 400, 0, 600}, {}},
+              {"FORCE_PLATFORM", "ORIGIN", 4, {3, 1}, {0, 0, 0}, {}},
+              {"FORCE_PLATFORM", "CHANNEL", 2, {6, 1}, {1, 2, 3, 4, 5, 6}, {}}};
+  const std::filesystem::path dir = testing::FreshDir();
+  CollectingSink sink;
+  std::optional<ImportedTrial> t = ImportTrial(Write(dir, "yup_plate.c3d", WriteC3d(f)), ImportOptions{}, sink);
+  ASSERT_TRUE(t) << testing::AllText(sink);
+  EXPECT_NE(DescribeReport(t->report).find("the first force plate lies in the x-z plane"), std::string::npos);
+  const Channel* force = t->trial.Find(Role::kFootForce, "plate1");
+  const Channel* cop = t->trial.Find(Role::kOther, "plate1_cop");
+  ASSERT_TRUE(force && cop);
+  EXPECT_NEAR(force->series.value(2, 0), 500.0, 1e-9);
+  EXPECT_NEAR(force->series.value(0, 0), 0.0, 1e-9);
+  EXPECT_NEAR(force->series.value(1, 0), 0.0, 1e-9);
+  // The centre (200, 0, 300) mm in the file -> (0.2, -0.3, 0) m in zmpkit's Z-up frame.
+  EXPECT_NEAR(cop->series.value(0, 0), 0.2, 1e-9);
+  EXPECT_NEAR(cop->series.value(1, 0), -0.3, 1e-9);
+  EXPECT_NEAR(cop->series.value(2, 0), 0.0, 1e-9);
+  EXPECT_EQ(sink.warning_count(), 0u) << testing::AllText(sink);
+}
+
 // Corrupt files: each is refused with an error naming the byte and what was expected.
 struct Corruption {
   const char* name;
