@@ -39,6 +39,25 @@ inline float VaxToFloat(const std::uint8_t* b) {
   return std::bit_cast<float>(bits) / 4.0f;
 }
 
+/// A 16-bit word and a float in processor P's format, unchecked (the data section's loop is
+/// instantiated once per processor, so these inline into it).
+template <Processor P>
+inline std::uint16_t LoadU16(const std::uint8_t* b) {
+  return P == Processor::kSgi ? static_cast<std::uint16_t>(b[0] << 8 | b[1]) : static_cast<std::uint16_t>(b[1] << 8 | b[0]);
+}
+template <Processor P>
+inline float LoadF32(const std::uint8_t* b) {
+  if constexpr (P == Processor::kDec) {
+    return VaxToFloat(b);
+  } else if constexpr (P == Processor::kSgi) {
+    return std::bit_cast<float>(static_cast<std::uint32_t>(b[0]) << 24 | static_cast<std::uint32_t>(b[1]) << 16 |
+                                static_cast<std::uint32_t>(b[2]) << 8 | static_cast<std::uint32_t>(b[3]));
+  } else {
+    return std::bit_cast<float>(static_cast<std::uint32_t>(b[0]) | static_cast<std::uint32_t>(b[1]) << 8 |
+                                static_cast<std::uint32_t>(b[2]) << 16 | static_cast<std::uint32_t>(b[3]) << 24);
+  }
+}
+
 /// The file's bytes with reads in its processor's format.
 class Bytes {
  public:
@@ -74,27 +93,31 @@ class Bytes {
   }
 
   // For the data section, whose extent is checked once before the loop.
-  std::uint16_t U16Unchecked(std::size_t offset) const {
-    const std::uint8_t* b = data_.data() + offset;
-    return processor_ == Processor::kSgi ? static_cast<std::uint16_t>(b[0] << 8 | b[1])
-                                         : static_cast<std::uint16_t>(b[1] << 8 | b[0]);
-  }
-  float F32Unchecked(std::size_t offset) const {
-    const std::uint8_t* b = data_.data() + offset;
-    switch (processor_) {
-      case Processor::kDec: return VaxToFloat(b);
-      case Processor::kSgi:
-        return std::bit_cast<float>(static_cast<std::uint32_t>(b[0]) << 24 | static_cast<std::uint32_t>(b[1]) << 16 |
-                                    static_cast<std::uint32_t>(b[2]) << 8 | static_cast<std::uint32_t>(b[3]));
-      case Processor::kIntel: break;
-    }
-    return std::bit_cast<float>(static_cast<std::uint32_t>(b[0]) | static_cast<std::uint32_t>(b[1]) << 8 |
-                                static_cast<std::uint32_t>(b[2]) << 16 | static_cast<std::uint32_t>(b[3]) << 24);
-  }
+  std::uint16_t U16Unchecked(std::size_t offset) const;
+  float F32Unchecked(std::size_t offset) const;
+  const std::uint8_t* data() const { return data_.data(); }
 
  private:
   std::span<const std::uint8_t> data_;
   Processor processor_{Processor::kIntel};
 };
+
+}  // namespace zmpkit::io::c3d
+
+namespace zmpkit::io::c3d {
+
+inline std::uint16_t Bytes::U16Unchecked(std::size_t offset) const {
+  return processor_ == Processor::kSgi ? LoadU16<Processor::kSgi>(data_.data() + offset)
+                                       : LoadU16<Processor::kIntel>(data_.data() + offset);
+}
+
+inline float Bytes::F32Unchecked(std::size_t offset) const {
+  switch (processor_) {
+    case Processor::kDec: return LoadF32<Processor::kDec>(data_.data() + offset);
+    case Processor::kSgi: return LoadF32<Processor::kSgi>(data_.data() + offset);
+    case Processor::kIntel: break;
+  }
+  return LoadF32<Processor::kIntel>(data_.data() + offset);
+}
 
 }  // namespace zmpkit::io::c3d

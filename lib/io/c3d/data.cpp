@@ -45,6 +45,55 @@ std::vector<std::string> Labels(C3dFile& file, std::string_view group, std::size
   return labels;
 }
 
+// The data section's layout and scaling, for the frame loop.
+struct Samples {
+  const std::uint8_t* data;  // the first frame; its whole extent checked by the caller
+  std::size_t frame_bytes, points, channels;
+  double abs_scale;
+  bool unsigned_analog;
+  const std::vector<double>& offset;
+  const std::vector<double>& scale;
+  double gen_scale;
+};
+
+// One instance per processor and storage, so each value's decoding inlines into the loop.
+template <Processor P, bool Real>
+void DecodeFrames(const Samples& in, C3dFile& file) {
+  constexpr std::size_t width = Real ? 4 : 2;
+  double* points = file.points.data();
+  double* analog = file.analog.data();
+  for (std::size_t f = 0; f < file.frames; ++f) {
+    const std::uint8_t* at = in.data + f * in.frame_bytes;
+    for (std::size_t p = 0; p < in.points; ++p, at += 4 * width) {
+      double xyz[3];
+      double residual = 0;
+      if constexpr (Real) {
+        for (std::size_t c = 0; c < 3; ++c) xyz[c] = LoadF32<P>(at + 4 * c);
+        residual = LoadF32<P>(at + 12);
+      } else {
+        for (std::size_t c = 0; c < 3; ++c) xyz[c] = static_cast<std::int16_t>(LoadU16<P>(at + 2 * c)) * in.abs_scale;
+        residual = static_cast<std::int16_t>(LoadU16<P>(at + 6));
+      }
+      // A negative residual word marks the sample invalid (its coordinates are meaningless).
+      if (!(residual >= 0) || !std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2])) {
+        ++file.invalid_point_samples;
+        continue;
+      }
+      double* out = points + (f * in.points + p) * 3;  // column f, rows 3p..3p+2 (column-major)
+      out[0] = xyz[0], out[1] = xyz[1], out[2] = xyz[2];
+    }
+    for (std::size_t s = 0; s < file.analog_per_point; ++s) {
+      double* out = analog + (f * file.analog_per_point + s) * in.channels;
+      for (std::size_t c = 0; c < in.channels; ++c, at += width) {
+        double raw = 0;
+        if constexpr (Real) raw = LoadF32<P>(at);
+        else raw = in.unsigned_analog ? LoadU16<P>(at) : static_cast<std::int16_t>(LoadU16<P>(at));
+        out[c] = (raw - in.offset[c]) * in.scale[c] * in.gen_scale;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::optional<double> LengthUnitToMetres(std::string unit) {
@@ -151,35 +200,12 @@ void ReadData(const Bytes& bytes, C3dFile& file) {
   file.points.setConstant(static_cast<Eigen::Index>(3 * points), static_cast<Eigen::Index>(file.frames),
                           std::numeric_limits<double>::quiet_NaN());
   file.analog.resize(static_cast<Eigen::Index>(channels), static_cast<Eigen::Index>(file.frames * file.analog_per_point));
-  const double abs_scale = std::abs(scale);
-  for (std::size_t f = 0; f < file.frames; ++f) {
-    std::size_t at = offset + f * frame_bytes;
-    for (std::size_t p = 0; p < points; ++p, at += 4 * width) {
-      double xyz[3];
-      double residual = 0;
-      if (file.real) {
-        for (std::size_t c = 0; c < 3; ++c) xyz[c] = bytes.F32Unchecked(at + 4 * c);
-        residual = bytes.F32Unchecked(at + 12);
-      } else {
-        for (std::size_t c = 0; c < 3; ++c) xyz[c] = static_cast<std::int16_t>(bytes.U16Unchecked(at + 2 * c)) * abs_scale;
-        residual = static_cast<std::int16_t>(bytes.U16Unchecked(at + 6));
-      }
-      // A negative residual word marks the sample invalid (its coordinates are meaningless).
-      if (!(residual >= 0) || !std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2])) {
-        ++file.invalid_point_samples;
-        continue;
-      }
-      for (std::size_t c = 0; c < 3; ++c) file.points(static_cast<Eigen::Index>(3 * p + c), static_cast<Eigen::Index>(f)) = xyz[c];
-    }
-    for (std::size_t s = 0; s < file.analog_per_point; ++s) {
-      const auto column = static_cast<Eigen::Index>(f * file.analog_per_point + s);
-      for (std::size_t c = 0; c < channels; ++c, at += width) {
-        double raw = 0;
-        if (file.real) raw = bytes.F32Unchecked(at);
-        else raw = unsigned_analog ? bytes.U16Unchecked(at) : static_cast<std::int16_t>(bytes.U16Unchecked(at));
-        file.analog(static_cast<Eigen::Index>(c), column) = (raw - a_offset[c]) * a_scale[c] * gen_scale;
-      }
-    }
+  const Samples layout{bytes.data() + offset, frame_bytes, points, channels, std::abs(scale), unsigned_analog, a_offset,
+                       a_scale, gen_scale};
+  switch (file.processor) {
+    case Processor::kIntel: file.real ? DecodeFrames<Processor::kIntel, true>(layout, file) : DecodeFrames<Processor::kIntel, false>(layout, file); break;
+    case Processor::kDec: file.real ? DecodeFrames<Processor::kDec, true>(layout, file) : DecodeFrames<Processor::kDec, false>(layout, file); break;
+    case Processor::kSgi: file.real ? DecodeFrames<Processor::kSgi, true>(layout, file) : DecodeFrames<Processor::kSgi, false>(layout, file); break;
   }
 }
 
