@@ -13,6 +13,7 @@
 // them linearly (recorded as resamplings, samples past the last frame masked). A Y-up lab
 // (POINT:Y_SCREEN = +Y, or plates lying in the x-z plane) is turned to Z-up, with a note.
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -135,7 +136,12 @@ class C3dImporter final : public Importer {
       const auto type = static_cast<std::uint8_t>(head[at]);
       return type >= 84 && type <= 86 ? 95 : 0;
     }
-    return 30;  // the parameter section lies beyond the probe's bytes: a name match decides
+    // The parameter section lies beyond the probe's bytes: a header block with NUL bytes (a text
+    // file has none) is likely C3D, and a name match decides.
+    for (std::size_t i = 2; i < std::min<std::size_t>(head.size(), 512); ++i) {
+      if (head[i] == std::byte{0}) return 30;
+    }
+    return 0;
   }
   int ProbePath(const std::filesystem::path& path) const override {
     const std::string ext = Upper(path.extension().string());

@@ -164,6 +164,16 @@ TEST(C3dReader, APlateInTheXzPlaneMeansAYUpLabAndItsForceEndsUpAlongZ) {
   EXPECT_EQ(sink.warning_count(), 0u) << testing::AllText(sink);
 }
 
+TEST(C3dReader, ProbeTakesC3dHeadsAndLeavesTextThatHappensToHaveAPSecond) {
+  const Importer* c3d = BuiltinImporters().Find("c3d");
+  ASSERT_NE(c3d, nullptr);
+  const std::vector<std::uint8_t> file = WriteC3d(SmallFile(C3dProcessor::kSgi, false));
+  const std::span<const std::byte> head(reinterpret_cast<const std::byte*>(file.data()), std::min<std::size_t>(file.size(), kProbeBytes));
+  EXPECT_EQ(c3d->Probe(head), 95);
+  const std::string text = "XPos,YPos,ZPos\n1,2,3\n";  // 'P' second, as a C3D key byte
+  EXPECT_EQ(c3d->Probe(std::as_bytes(std::span(text.data(), text.size()))), 0);
+}
+
 // Corrupt files: each is refused with an error naming the byte and what was expected.
 struct Corruption {
   const char* name;
