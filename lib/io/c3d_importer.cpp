@@ -260,6 +260,18 @@ class C3dImporter final : public Importer {
                                               "kept as recorded",
                                               plate.number, s.peak_fz_W));
       }
+      // FORCE_PLATFORM:ZERO names the frames of the plate's baseline. ezc3d does not subtract it and
+      // neither does zmpkit; what it would remove is said, so that a user can judge.
+      const c3d::Parameter* zero = file.Find("FORCE_PLATFORM", "ZERO");
+      if (zero && zero->numbers.size() >= 2 && zero->numbers[0] >= 1 && zero->numbers[1] >= zero->numbers[0] &&
+          zero->numbers[1] <= static_cast<double>(file.frames)) {
+        const auto first = static_cast<Eigen::Index>((zero->numbers[0] - 1) * static_cast<double>(file.analog_per_point));
+        const auto count = static_cast<Eigen::Index>((zero->numbers[1] - zero->numbers[0] + 1) * static_cast<double>(file.analog_per_point));
+        const double baseline = s.force_W.row(2).segment(first, count).mean();
+        report.notes.push_back(fmt::format("force plate {}: FORCE_PLATFORM:ZERO names frames {}-{} as its baseline; not "
+                                           "subtracted (as ezc3d); the vertical force averages {:.3g} N there",
+                                           plate.number, zero->numbers[0], zero->numbers[1], baseline));
+      }
       report.notes.push_back(fmt::format("force plate {} (TYPE {}): the ground reaction wrench in "
                                          "the lab frame, moment about the lab origin; CoP and free moment masked in {} of "
                                          "{} samples where |Fz| < {:g} N",
