@@ -174,6 +174,27 @@ TEST(C3dReader, ProbeTakesC3dHeadsAndLeavesTextThatHappensToHaveAPSecond) {
   EXPECT_EQ(c3d->Probe(std::as_bytes(std::span(text.data(), text.size()))), 0);
 }
 
+TEST(C3dReader, UnusablePlatesAreLeftOutWithAWarningAndTheRestIsRead) {
+  // Plate 1 of TYPE 7 (unknown), plate 2 naming analog channel 9 of 2: both left out, said so.
+  C3dTestFile spec = SmallFile(C3dProcessor::kDec, true);
+  spec.params.push_back({"FORCE_PLATFORM", "USED", 2, {}, {2}, {}});
+  spec.params.push_back({"FORCE_PLATFORM", "TYPE", 2, {2}, {7, 2}, {}});
+  spec.params.push_back({"FORCE_PLATFORM", "CORNERS", 4, {3, 4, 2}, std::vector<double>(24, 0.0), {}});
+  spec.params.push_back({"FORCE_PLATFORM", "ORIGIN", 4, {3, 2}, std::vector<double>(6, 0.0), {}});
+  spec.params.push_back({"FORCE_PLATFORM", "CHANNEL", 2, {6, 2}, {1, 2, 1, 2, 1, 2, 1, 2, 9, 2, 1, 2}, {}});
+  const std::filesystem::path dir = testing::FreshDir();
+  CollectingSink sink;
+  std::optional<ImportedTrial> t = ImportTrial(Write(dir, "plates.c3d", WriteC3d(spec)), ImportOptions{}, sink);
+  ASSERT_TRUE(t) << testing::AllText(sink);
+  const std::string text = testing::AllText(sink);
+  EXPECT_NE(text.find("warning: force plate 1 is of TYPE 7; zmpkit reads TYPE 1 to 4: left out"), std::string::npos) << text;
+  EXPECT_NE(text.find("warning: force plate 2: CHANNEL 3 is analog channel 9, but the file has 2 analog channels"),
+            std::string::npos) << text;
+  EXPECT_EQ(t->trial.Find(Role::kFootForce, "plate1"), nullptr);
+  EXPECT_EQ(t->trial.Find(Role::kFootForce, "plate2"), nullptr);
+  EXPECT_NE(t->trial.Find(Role::kOther, "marker:LHEE"), nullptr);
+}
+
 // Corrupt files: each is refused with an error naming the byte and what was expected.
 struct Corruption {
   const char* name;
