@@ -5,11 +5,6 @@ find_package(FastFloat REQUIRED)
 
 target_sources(zmpkit_core PRIVATE
   assemble.cpp
-  c3d/data.cpp  # c3d/: the C3D binary reader (header, parameters, data) and force plates
-  c3d/force_plates.cpp
-  c3d/header.cpp
-  c3d/parameters.cpp
-  c3d_importer.cpp
   delimited_importer.cpp
   export.cpp
   finish.cpp
@@ -25,6 +20,12 @@ target_sources(zmpkit_core PRIVATE
   model_bundle.cpp  # export --with-model: the model's files copied beside the trial
   openhrp_log_importer.cpp
   registry.cpp
+  # C3D: c3d/ the binary reader (header, parameters, data) and force plates; c3d_importer the mapping
+  c3d/data.cpp
+  c3d/force_plates.cpp
+  c3d/header.cpp
+  c3d/parameters.cpp
+  c3d_importer.cpp
   table_stream.cpp
   text_table.cpp
 )

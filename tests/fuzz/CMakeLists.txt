@@ -1,4 +1,4 @@
-# libFuzzer targets, one per importer (the text ones and C3D) and per model format (clang only: CC=clang CXX=clang++
+# libFuzzer targets, one per text importer and per model format (clang only: CC=clang CXX=clang++
 # -DZMPKIT_BUILD_FUZZERS=ON; libFuzzer comes with Debian's libclang-rt-14-dev). zmpkit_core is
 # built with clang's coverage instrumentation (-fsanitize=fuzzer-no-link) so that libFuzzer sees
 # the importers' branches, not only the harness's. scripts/run-fuzzers.sh configures a build
