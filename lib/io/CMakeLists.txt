@@ -34,6 +34,12 @@ target_sources(zmpkit_core PRIVATE
   model_bundle.cpp  # export --with-model: the model's files copied beside the trial
   openhrp_log_importer.cpp
   registry.cpp
+  # C3D: c3d/ the binary reader (header, parameters, data) and force plates; c3d_importer the mapping
+  c3d/data.cpp
+  c3d/force_plates.cpp
+  c3d/header.cpp
+  c3d/parameters.cpp
+  c3d_importer.cpp
   table_stream.cpp
   text_table.cpp
 )

@@ -14,7 +14,8 @@ set(zmpkit_fuzzers
   "delimited|walk.csv"
   "zmpkit_csv|trial.yaml"
   "openhrp_log|walk.log"
-  "grxui_csv|robot.csv")
+  "grxui_csv|robot.csv"
+  "c3d|trial.c3d")
 set(zmpkit_fuzz_targets "")
 foreach(entry IN LISTS zmpkit_fuzzers)
   string(REPLACE "|" ";" parts "${entry}")
