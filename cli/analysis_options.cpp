@@ -1,5 +1,10 @@
 #include "analysis_options.h"
 
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
 #include <fmt/format.h>
 
 #include "exit_codes.h"
@@ -58,6 +63,30 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisCommandLine& c) {
   cmd->add_option("--outside-sole", o.spikes.max_outside_sole_m, "A CoP this far outside its sole is flagged [m]")
       ->capture_default_str();
   cmd->add_option("--h-ref", o.h_ref_m, "Eq.6's CoM height [m] (default: the mean CoM height)");
+  cmd->add_option_function<std::string>(
+         "--dcm-height",
+         [&o](const std::string& value) {
+           if (value == "auto") {
+             o.balance.dcm_height_m = std::numeric_limits<double>::quiet_NaN();
+             return;
+           }
+           std::size_t used = 0;
+           double height = 0.0;
+           try {
+             height = std::stod(value, &used);
+           } catch (const std::exception&) {
+             used = 0;
+           }
+           if (used != value.size() || !(height > 0.0) || !std::isfinite(height)) {
+             throw CLI::ValidationError("--dcm-height", "'" + value + "' is neither 'auto' nor a positive height in metres");
+           }
+           o.balance.dcm_height_m = height;
+         },
+         "The capture point's height in ω = √(g/h): auto (the instantaneous CoM height above the ZMP plane) or a "
+         "constant h_ref [m]")
+      ->default_str("auto");
+  cmd->add_option("--xcom-length", o.balance.xcom_length_m,
+                  "Hof's pendulum length l of the XCoM, ω0 = √(g/l) [m] (default: the mean CoM height)");
   cmd->add_option("--plane-z", o.plane_z_m, "The ZMP plane's height [m] (default: the trial's, the floor)");
   cmd->add_flag("--no-mass-compensation", c.no_mass_compensation, "Do not add back the mass below the foot sensors");
   cmd->add_option("--sweep", o.sweep_thresholds_N, "Force thresholds of the sensitivity sweep [N]")->delimiter(',');

@@ -81,7 +81,8 @@ zmpkit_add_test(analysis_blocks_test SOURCES analysis/filters_test.cpp analysis/
 target_include_directories(analysis_blocks_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/analysis' private headers
 zmpkit_add_test(analysis_test SOURCES analysis/reference_zmp_test.cpp analysis/actual_zmp_test.cpp
   analysis/actual_zmp_lanes_test.cpp analysis/analysis_test.cpp analysis/ground_truth_test.cpp
-  analysis/logged_links_test.cpp analysis/foot_frames_test.cpp)
+  analysis/logged_links_test.cpp analysis/foot_frames_test.cpp analysis/balance_test.cpp
+  analysis/balance_samples_test.cpp)
 zmpkit_add_test(analyze_cli_test SOURCES cli/analyze_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(analyze_cli_test zmpkit_cli)
 

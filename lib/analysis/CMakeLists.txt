@@ -23,6 +23,7 @@ target_sources(zmpkit_core PRIVATE
   spikes.cpp
   support.cpp
   comparisons.cpp
+  balance.cpp
   analysis.cpp
   analysis_output.cpp
 )

@@ -119,6 +119,8 @@ std::string CheckAnalysisOptions(const AnalysisOptions& options, double dt) {
   if (!std::isnan(options.h_ref_m) && !(options.h_ref_m > 0.0 && std::isfinite(options.h_ref_m))) {
     return fmt::format("h_ref = {} m is not a positive height", options.h_ref_m);
   }
+  problem = CheckBalanceOptions(options.balance);
+  if (!problem.empty()) return problem;
   if (!std::isnan(options.plane_z_m) && !std::isfinite(options.plane_z_m)) {
     return fmt::format("the ZMP plane height {} m is not finite", options.plane_z_m);
   }
@@ -177,6 +179,17 @@ std::vector<NamedZmp> ZmpAnalysis::ZmpSeriesIndex() const {
   }
   if (has_planned_zmp) index.push_back({"planned_zmp", "the trial's planned ZMP", &planned_zmp});
   if (has_true_cop) index.push_back({"true_cop", "the simulator's true CoP of both feet", &true_cop});
+  // The balance points on the plane (balance.h), last so the earlier columns keep their places:
+  // the capture point, Hof's XCoM, the CMP.
+  index.push_back({"dcm", "instantaneous capture point (DCM) c + ċ/ω, smoothed", &balance.dcm});
+  index.push_back({"dcm_raw", "instantaneous capture point (DCM), raw finite differences", &balance.dcm_raw});
+  index.push_back({"xcom", "Hof's extrapolated CoM c + ċ/ω0, smoothed", &balance.xcom});
+  index.push_back({"xcom_raw", "Hof's extrapolated CoM, raw finite differences", &balance.xcom_raw});
+  index.push_back({"cmp", "centroidal moment pivot from the motion, smoothed", &balance.cmp});
+  index.push_back({"cmp_raw", "centroidal moment pivot from the motion, raw finite differences", &balance.cmp_raw});
+  if (!feet.empty()) {
+    index.push_back({"cmp_actual", "centroidal moment pivot of the feet's measured force", &balance.cmp_actual});
+  }
   return index;
 }
 
@@ -309,6 +322,9 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
     contact_flags.push_back(std::move(foot.contact.in_contact));
   }
   a.actual = ComputeNetZmp(cops, a.motion.foot_motion, contact_flags, a.plane_z);
+  a.balance = ComputeBalanceSeries(a.reference, a.motion.p_WCom, a.motion.total_mass, options.balance, a.plane_z,
+                                   a.gravity, options.min_vertical_force_ratio * a.motion.total_mass * a.gravity,
+                                   cops, contact_flags);
   for (std::size_t f = 0; f < a.feet.size(); ++f) {
     a.feet[f].cop = std::move(cops[f]);
     a.feet[f].contact.in_contact = std::move(contact_flags[f]);
@@ -339,6 +355,7 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
   }
 
   const NamedDistances flagged_distances = ComputeSupport(a);
+  SummarizeBalance(a.balance, a.support_W, a.margins, a.phase, a.steps, a.t);
   FlagSpikes(a, flagged_distances);
   CompareAll(a, trial);
   AddLoggedLinkChecks(a);

@@ -31,6 +31,24 @@ json FilterJson(const ButterworthOptions& b) {
           {"order", b.order}, {"cutoff_hz", b.cutoff_hz}};
 }
 
+// What shaped the capture point, the XCoM and the CMP (docs/analysis.md, "Balance").
+json BalanceSettingsJson(const ZmpAnalysis& a) {
+  const BalanceSeries& b = a.balance;
+  return {{"dcm_height", std::isnan(b.dcm_height_m) ? json("auto") : json(b.dcm_height_m)},
+          {"dcm_height_source", b.dcm_height_source},
+          {"dcm_omega", std::isnan(b.dcm_height_m) ? "sqrt(g / (z_c - z_p)) per sample, from the smoothed CoM (raw: the "
+                                                     "logged CoM)"
+                                                   : "sqrt(g / dcm_height), constant"},
+          {"dcm_source", "smoothed CoM and its Savitzky-Golay velocity (as zmp_eq5); dcm_raw: central differences"},
+          {"dcm_time_to_boundary", "time for dcm moving at its velocity dcm_vel to reach the support polygon's "
+                                   "boundary; 0 outside, inf when still"},
+          {"xcom_length_m", Number(b.xcom_length_m)},
+          {"xcom_length_source", b.xcom_length_source},
+          {"xcom_omega0_per_s", Number(b.xcom_omega0)},
+          {"cmp", "zmp_full + (Ldot_y, -Ldot_x) / (M (z_c'' + g)), L the whole angular momentum about the CoM"},
+          {"cmp_actual", "the line through the smoothed CoM along the feet's summed measured force, on the ZMP plane"}};
+}
+
 json SettingsJson(const ZmpAnalysis& a) {
   const AnalysisOptions& o = a.options;
   json feet = json::array();
@@ -63,6 +81,7 @@ json SettingsJson(const ZmpAnalysis& a) {
         {"min_on_s", o.contact.min_on_s},
         {"min_off_s", o.contact.min_off_s}}},
       {"spikes", {{"max_speed_mps", o.spikes.max_speed_mps}, {"max_outside_sole_m", o.spikes.max_outside_sole_m}}},
+      {"balance", BalanceSettingsJson(a)},
       {"h_ref_m", Number(a.reference.h_ref_m)},
       {"h_ref_source", a.reference.h_ref_source},
       {"min_vertical_force_ratio", o.min_vertical_force_ratio},
@@ -143,6 +162,41 @@ json MarginsJson(const ZmpAnalysis& a) {
   return out;
 }
 
+// The balance points' least margins per phase, the capture point's time to the boundary, and the
+// per-step capture-point margin and margin of stability.
+json BalanceJson(const ZmpAnalysis& a) {
+  const BalanceSeries& b = a.balance;
+  json margins = json::object();
+  for (const BalanceMarginSummary& s : b.margin_summaries) {
+    margins[s.series][s.scope] = {{"samples", s.samples}, {"min_margin_m", Number(s.min_margin_m)},
+                                  {"min_margin_time_s", Number(s.min_margin_time_s)},
+                                  {"mean_margin_m", Number(s.mean_margin_m)}};
+  }
+  double least_time = std::numeric_limits<double>::infinity(), least_time_at = NAN;
+  std::size_t timed = 0;
+  for (std::size_t k = 0; k < b.dcm_time_to_boundary.size(); ++k) {
+    const double ttb = b.dcm_time_to_boundary[k];
+    if (std::isnan(ttb)) continue;
+    ++timed;
+    if (ttb > 0.0 && ttb < least_time) {
+      least_time = ttb;
+      least_time_at = a.t[k];
+    }
+  }
+  json steps = json::array();
+  for (const BalanceStepSummary& s : b.steps) {
+    steps.push_back({{"step", s.step}, {"foot", a.feet.at(s.foot).geometry.sensor}, {"liftoff_s", s.liftoff_s},
+                     {"touchdown_s", s.touchdown_s}, {"min_dcm_margin_m", Number(s.min_dcm_margin_m)},
+                     {"min_margin_of_stability_m", Number(s.min_xcom_margin_m)},
+                     {"dcm_margin_at_touchdown_m", Number(s.dcm_margin_at_touchdown_m)},
+                     {"margin_of_stability_at_touchdown_m", Number(s.xcom_margin_at_touchdown_m)}});
+  }
+  return {{"margins", margins},
+          {"dcm_time_to_boundary",
+           {{"samples", timed}, {"min_inside_s", Number(least_time)}, {"min_inside_time_s", Number(least_time_at)}}},
+          {"steps", steps}};
+}
+
 json SweepJson(const ZmpAnalysis& a) {
   json out = json::object();
   for (std::size_t f = 0; f < a.sweep.size(); ++f) {
@@ -213,6 +267,9 @@ bool WriteSeriesCsv(const ZmpAnalysis& a, const std::filesystem::path& file, Dia
   for (const FootAnalysis& foot : a.feet) header += fmt::format(",fz:{0} [N],contact:{0} [1]", foot.geometry.sensor);
   header += ",phase";
   for (const auto& [name, margin] : a.margins) header += fmt::format(",margin:{} [m]", name);
+  // The balance columns the points and margins above do not hold (balance.h), last.
+  header += ",com_vel.x [m/s],com_vel.y [m/s],com_vel.z [m/s],dcm_omega [1/s],dcm_vel.x [m/s],dcm_vel.y [m/s],"
+            "dcm_time_to_boundary [s]";
   out << header << '\n';
   std::string line;
   for (std::size_t k = 0; k < a.t.size(); ++k) {
@@ -229,6 +286,13 @@ bool WriteSeriesCsv(const ZmpAnalysis& a, const std::filesystem::path& file, Dia
     for (const FootAnalysis& foot : a.feet) line += fmt::format(",{},{}", Cell(foot.fz[k]), foot.contact.in_contact[k]);
     line += fmt::format(",{}", ToString(a.phase[k]));
     for (const auto& [name, margin] : a.margins) line += "," + Cell(margin[k]);
+    const BalanceSeries& b = a.balance;
+    for (int i = 0; i < 3; ++i) line += "," + Cell(a.reference.com_vel(i, K));
+    line += "," + Cell(b.dcm_omega[k]);
+    for (int i = 0; i < 2; ++i) line += "," + Cell(b.dcm_vel(i, K));
+    // Still inside (a capture point that does not move) is never reaching the edge: "inf", not nan.
+    const double ttb = b.dcm_time_to_boundary[k];
+    line += std::isinf(ttb) ? std::string(",inf") : "," + Cell(ttb);
     out << line << '\n';
   }
   return Finish(out, file, sink);
@@ -296,6 +360,7 @@ std::string MetricsJson(const ZmpAnalysis& a) {
               {"phases", PhasesJson(a)},
               {"flags", FlagsJson(a)},
               {"margins", MarginsJson(a)},
+              {"balance", BalanceJson(a)},
               {"comparisons", ComparisonsJson(a)},
               {"sanity", SanityJson(a)},
               {"threshold_sweep", SweepJson(a)}};

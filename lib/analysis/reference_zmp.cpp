@@ -67,15 +67,17 @@ struct ZmpSums {
 // A body's coordinates (three rows), smoothed, with their accelerations (smoothed) and raw
 // accelerations.
 struct PointTrack {
-  std::vector<std::vector<double>> p, a, a_raw;  // row i: coordinate i
-  explicit PointTrack(std::size_t n) : p(3, std::vector<double>(n)), a(p), a_raw(p) {}
+  std::vector<std::vector<double>> p, v, a, v_raw, a_raw;  // row i: coordinate i
+  explicit PointTrack(std::size_t n) : p(3, std::vector<double>(n)), v(p), a(p), v_raw(p), a_raw(p) {}
 
   void Fill(const SeriesRows& rows, const Differentiator& d) {
     const std::vector<std::span<const double>> raw = RowsToRead(rows, 0, 3);
     const std::vector<std::span<double>> smoothed(p.begin(), p.end());
     d.SmoothRows(raw, smoothed);
     for (std::size_t r = 0; r < 3; ++r) {
+      d.DifferentiateSmoothed(p[r], 1, v[r]);
       d.DifferentiateSmoothed(p[r], 2, a[r]);
+      d.RawDerivative(raw[r], 1, v_raw[r]);
       d.RawDerivative(raw[r], 2, a_raw[r]);
     }
   }
@@ -189,13 +191,29 @@ ReferenceZmps ComputeReferenceZmps(const TrialMotion& motion, const Differentiat
   sums_raw.AddMomentumRate(spin_raw[0].data(), spin_raw[1].data());
   out.full = sums.Divide(min_vertical);
   out.full_raw = sums_raw.Divide(min_vertical);
+  out.momentum_rate.resize(2, static_cast<Eigen::Index>(n));
+  out.momentum_rate_raw.resize(2, static_cast<Eigen::Index>(n));
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto K = static_cast<Eigen::Index>(k);
+    out.momentum_rate(0, K) = orbital.x[k] + spin.x[k];
+    out.momentum_rate(1, K) = orbital.y[k] + spin.y[k];
+    out.momentum_rate_raw(0, K) = orbital_raw.x[k] + spin_raw[0][k];
+    out.momentum_rate_raw(1, K) = orbital_raw.y[k] + spin_raw[1][k];
+  }
 
   out.com.resize(3, static_cast<Eigen::Index>(n));
   out.com_acc.resize(3, static_cast<Eigen::Index>(n));
+  out.com_vel.resize(3, static_cast<Eigen::Index>(n));
+  out.com_vel_raw.resize(3, static_cast<Eigen::Index>(n));
+  out.com_acc_raw.resize(3, static_cast<Eigen::Index>(n));
   for (int i = 0; i < 3; ++i) {
     for (std::size_t k = 0; k < n; ++k) {
-      out.com(i, static_cast<Eigen::Index>(k)) = com.p[i][k];
-      out.com_acc(i, static_cast<Eigen::Index>(k)) = com.a[i][k];
+      const auto K = static_cast<Eigen::Index>(k);
+      out.com(i, K) = com.p[i][k];
+      out.com_acc(i, K) = com.a[i][k];
+      out.com_vel(i, K) = com.v[i][k];
+      out.com_vel_raw(i, K) = com.v_raw[i][k];
+      out.com_acc_raw(i, K) = com.a_raw[i][k];
     }
   }
 

@@ -20,6 +20,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The series whose margin to the support polygon the analysis reports.
 const char* const kMarginSeries[] = {"zmp_actual", "zmp_eq4", "zmp_full", "zmp_eq5", "zmp_eq6", "planned_zmp"};
+// The balance points' margins (balance.h), after the CoM's so the earlier columns keep their places.
+const char* const kBalanceMarginSeries[] = {"dcm", "xcom", "cmp", "cmp_actual"};
 // The series flagged where they leave the support polygon.
 const char* const kFlaggedSeries[] = {"zmp_actual", "zmp_actual_unmasked", "zmp_eq4_raw", "zmp_eq4", "zmp_full"};
 
@@ -142,6 +144,12 @@ NamedDistances ComputeSupport(ZmpAnalysis& a) {
   }
   a.margins.emplace_back("com", std::vector<double>(n));
   series.push_back(&a.reference.com);  // rows x, y, z: the first two are its ground projection
+  for (const char* name : kBalanceMarginSeries) {
+    if (const ZmpSeries* point = a.FindZmp(name)) {
+      a.margins.emplace_back(name, std::vector<double>(n));
+      series.push_back(&point->p);
+    }
+  }
   // The flagged series without a margin series, measured in the same walks (four series a walk).
   for (const char* name : kFlaggedSeries) {
     const ZmpSeries* zmp = a.FindZmp(name);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "zmpkit/analysis/actual_zmp.h"
+#include "zmpkit/analysis/balance.h"
 #include "zmpkit/analysis/contact.h"
 #include "zmpkit/analysis/differentiation.h"
 #include "zmpkit/analysis/logged_links.h"
@@ -39,6 +40,8 @@ struct AnalysisOptions {
   double h_ref_m{std::numeric_limits<double>::quiet_NaN()};
   /// The ZMP plane's height in world [m]; NaN: the trial's setting (the floor, z = 0, by default).
   double plane_z_m{std::numeric_limits<double>::quiet_NaN()};
+  /// The capture point's height (auto or a constant h_ref) and the XCoM's pendulum length (balance.h).
+  BalanceOptions balance;
   /// The reference ZMP is undefined below this fraction of m·g of vertical force.
   double min_vertical_force_ratio{0.05};
   /// Add back the weight of the mass below each foot sensor (hrpsys RemoveForceSensorLinkOffset).
@@ -115,6 +118,9 @@ struct ZmpAnalysis {
   /// The trial's logged link positions against the kinematics, and Eq.4 from them when every
   /// massive link is logged (empty when the trial logs none).
   LoggedLinks logged_links;
+  /// The capture point, XCoM and CMP, their margins' summaries per phase and step (balance.h); the
+  /// points are in ZmpSeriesIndex as "dcm", "xcom", "cmp" (and "_raw"), "cmp_actual".
+  BalanceSeries balance;
   std::vector<FootAnalysis> feet;  ///< left first
   NetZmp actual;
   std::vector<Phase> phase;        ///< per sample (flight when the feet are unknown)

@@ -52,6 +52,15 @@ struct ReferenceZmps {
   ZmpSeries eq6, eq6_raw;    ///< cart-table pseudo ZMP (Eq.6)
   SeriesRows com;            ///< 3 x n CoM, smoothed [m]
   SeriesRows com_acc;        ///< 3 x n CoM acceleration, smoothed [m/s²]
+  /// The CoM's velocity [m/s], 3 x n: the smoothed CoM differentiated once (the same smoothing and
+  /// Savitzky-Golay as com_acc), and the raw one by central differences of the logged CoM (the
+  /// capture point and the XCoM, balance.h).
+  SeriesRows com_vel, com_vel_raw;
+  SeriesRows com_acc_raw;    ///< 3 x n, central second differences of the unsmoothed CoM
+  /// The rate of the whole angular momentum about the CoM (orbital + spin, what zmp_full adds to
+  /// Eq.5's terms) [kg·m²/s²], rows x and y: smoothed and raw as zmp_full and zmp_full_raw use them
+  /// (the CMP, balance.h).
+  SeriesRows momentum_rate, momentum_rate_raw;
   double h_ref_m{0.0};       ///< the h_ref Eq.6 used
   std::string h_ref_source;  ///< "given" or "mean CoM height above the ZMP plane"
 };
