@@ -181,6 +181,36 @@ TEST(AnalyzeCli, BadInputUsageAndOutputErrorsHaveTheirExitCodes) {
   EXPECT_NE(unwritable.err.find(dir + "/file/sub"), std::string::npos) << unwritable.err;
   const CliRun unknown = RunCli("analyze " + trial + " --no-such-option");
   EXPECT_EQ(unknown.exit_code, 2);
+  for (const char* height : {"tall", "-0.3", "0", "0.5m"}) {
+    const CliRun bad_height = RunCli("analyze " + trial + " --dcm-height " + height);
+    EXPECT_EQ(bad_height.exit_code, 2) << height << ": " << bad_height.err;
+    EXPECT_NE(bad_height.err.find("--dcm-height"), std::string::npos) << bad_height.err;
+  }
+}
+
+TEST(AnalyzeCli, TheCapturePointsHeightAndTheXcomsLengthTravelWithTheNumbers) {
+  const std::string trial = testing::Samples("trials/walk4-stabilized").string();
+  const std::string dir = TempDir("balance");
+  ASSERT_EQ(RunCli("analyze " + trial + " --out " + dir + "/auto").exit_code, 0);
+  const CliRun given = RunCli("analyze " + trial + " --out " + dir + "/given --dcm-height 0.5 --xcom-length 0.8");
+  ASSERT_EQ(given.exit_code, 0) << given.err;
+  const std::string header = FirstLine(dir + "/auto/series.csv");
+  for (const char* column : {"dcm.x [m]", "dcm_raw.y [m]", "xcom.x [m]", "cmp.y [m]", "cmp_actual.x [m]", "margin:dcm [m]",
+                             "margin:xcom [m]", "margin:cmp_actual [m]", "com_vel.z [m/s]", "dcm_omega [1/s]",
+                             "dcm_time_to_boundary [s]"}) {
+    EXPECT_NE(header.find(column), std::string::npos) << column << " not in " << header;
+  }
+  std::ifstream auto_file(dir + "/auto/metrics.json"), given_file(dir + "/given/metrics.json");
+  const auto automatic = nlohmann::json::parse(auto_file), constant = nlohmann::json::parse(given_file);
+  EXPECT_EQ(automatic["settings"]["balance"]["dcm_height"], "auto");
+  EXPECT_EQ(constant["settings"]["balance"]["dcm_height"], 0.5);
+  EXPECT_EQ(constant["settings"]["balance"]["dcm_height_source"], "given");
+  EXPECT_EQ(constant["settings"]["balance"]["xcom_length_m"], 0.8);
+  EXPECT_GT(automatic["settings"]["balance"]["xcom_length_m"].get<double>(), 0.5);  // zmpbot's CoM, ~0.54 m
+  EXPECT_EQ(automatic["balance"]["steps"].size(), automatic["phases"]["steps"].size());
+  EXPECT_TRUE(automatic["balance"]["margins"]["dcm"]["single_left"]["min_margin_m"].is_number());
+  EXPECT_TRUE(automatic["margins"]["xcom"]["min_margin_m"].is_number());
+  EXPECT_EQ(automatic["counts"]["undefined_samples_per_series"]["dcm"], 0);
 }
 
 }  // namespace
