@@ -3,6 +3,7 @@
 // momentum form's identity, two computations), the CMP of the measured forces near it (Newton), and
 // on the stabilized walk the capture point close to the ZMP and its summaries per step and phase.
 // docs/analysis.md, "Balance", records the numbers.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -164,11 +165,52 @@ TEST(BalanceHeightTest, AConstantHeightIsUsedAsGiven) {
   const auto [same, samples] = RmsDistance(a.balance.dcm, a.balance.xcom);
   EXPECT_EQ(same, 0.0);
   EXPECT_GT(samples, 0u);
+  // With h = Eq.6's h_ref too, the capture point's dynamics ξ̇ = ω (ξ − p) hold exactly about
+  // the cart-table ZMP p = c − h c̈ / g: ω (ξ − p) = ċ + ω h c̈ / g = ċ + c̈ / ω = ξ̇. Two
+  // computations (Eq.6's series and the capture point's velocity), sample for sample.
+  AnalysisOptions cart_table = options;
+  cart_table.h_ref_m = 0.5;
+  const ZmpAnalysis c = AnalyzeOrFail(SimulatedSample("walk4-stabilized"), cart_table);
+  const double omega = std::sqrt(c.gravity / 0.5);
+  double worst = 0.0;
+  for (Eigen::Index k = 0; k < c.balance.dcm.p.cols(); ++k) {
+    const Eigen::Vector2d expected = omega * (c.balance.dcm.p.col(k) - c.reference.eq6.p.col(k));
+    worst = std::max(worst, (c.balance.dcm_vel.col(k) - expected).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-12);
   AnalysisOptions bad;
   bad.balance.dcm_height_m = 0.0;
   CollectingSink sink;
   EXPECT_FALSE(Analyze(SimulatedSample("walk4-stabilized"), bad, sink, "t").has_value());
   EXPECT_EQ(sink.error_count(), 1u);
+}
+
+TEST(BalanceSampleRobotWalkTest, TheCapturePointFollowsThePlanAndNeedsNoSmoothing) {
+  // The shared hrpsys SampleRobot walk (500 Hz, angles rounded to 1e-6 rad, no foot sensors).
+  ZMPKIT_SHARED_DATA_OR_SKIP(walk, "hrpsys-samplerobot-walk/samplerobot-gopos000.pos");
+  ZMPKIT_SHARED_DATA_OR_SKIP(robot, "openhrp3-samplerobot/sample1.wrl");
+  CollectingSink sink;
+  ImportOptions import;
+  import.model = robot;
+  std::optional<ImportedTrial> imported = ImportTrial(walk.parent_path() / "samplerobot-gopos000", import, sink);
+  ASSERT_TRUE(imported.has_value());
+  const ZmpAnalysis a = AnalyzeOrFail(imported->trial);
+  ASSERT_TRUE(a.has_planned_zmp);
+  EXPECT_EQ(a.FindZmp("cmp_actual"), nullptr);  // no foot sensors: no measured force
+  EXPECT_EQ(a.balance.dcm.undefined, 0u);
+  // The preview controller keeps the capture point a few centimetres from its planned ZMP (43.8 mm RMS).
+  const auto [dcm_plan, samples] = RmsDistance(a.balance.dcm, a.planned_zmp);
+  EXPECT_EQ(samples, a.t.size());
+  EXPECT_LT(dcm_plan, 0.06);
+  RecordProperty("dcm_vs_planned_rms_mm", std::to_string(dcm_plan * 1e3));
+  // The raw Eq.4 ZMP oscillates 35 mm sample to sample here (two differences of rounded angles);
+  // the capture point needs one, and its raw form is within 0.04 mm RMS of the smoothed one.
+  const auto [smoothed_raw, raw_samples] = RmsDistance(a.balance.dcm, a.balance.dcm_raw);
+  EXPECT_LT(smoothed_raw, 0.0002);
+  // Its CoM stands about 0.75 m above the floor: ω ≈ 3.6 /s.
+  for (double w : a.balance.dcm_omega) {
+    ASSERT_NEAR(w, 3.62, 0.05);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(SampleTrials, BalanceSamplesTest,
