@@ -159,19 +159,22 @@ Eigen::Vector2d CmpFromForce(const Eigen::Vector3d& p_WCom, const Eigen::Vector3
 
 double TimeToBoundary(PolygonView polygon, const Eigen::Vector2d& p, const Eigen::Vector2d& v) {
   if (polygon.empty() || !p.allFinite() || !v.allFinite()) return kNaN;
-  const double margin = SignedDistance(polygon, p);
-  if (std::isnan(margin)) return kNaN;
-  if (polygon.size() < 3 || margin <= 0.0) return 0.0;
+  for (const Eigen::Vector2d& vertex : polygon) {
+    if (!vertex.allFinite()) return kNaN;
+  }
+  if (polygon.size() < 3) return 0.0;  // a point or a segment has no inside
   // Inside a convex polygon the ray p + v t leaves through the edge whose half-plane it leaves
-  // first: over the edges it moves out of, the least t at which it crosses the edge's line.
+  // first: over the edges it moves out of, the least t at which it crosses the edge's line. On or
+  // outside some edge's line (no SignedDistance needed: the same half-plane values say it), 0.
   const double orientation = Area(polygon) >= 0.0 ? 1.0 : -1.0;
   double least = kInf;
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     const Eigen::Vector2d& a = polygon[i];
     const Eigen::Vector2d edge = polygon[(i + 1) % polygon.size()] - a;
-    const double inside = orientation * Cross(edge, p - a);  // ≥ 0: p on the inner side
-    const double rate = orientation * Cross(edge, v);          // < 0: moving out
-    if (rate < 0.0) least = std::min(least, std::max(inside, 0.0) / -rate);
+    const double inside = orientation * Cross(edge, p - a);  // > 0: p strictly on the inner side
+    if (!(inside > 0.0)) return 0.0;
+    const double rate = orientation * Cross(edge, v);  // < 0: moving out
+    if (rate < 0.0) least = std::min(least, inside / -rate);
   }
   return least;
 }

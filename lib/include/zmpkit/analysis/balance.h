@@ -53,8 +53,9 @@ Eigen::Vector2d CmpFromZmp(const Eigen::Vector2d& zmp, const Eigen::Vector2d& mo
 /// the plane z = z_plane, x = x_c − (z_c − z_plane) F_x / F_z (y likewise). NaN when F_z ≤ 0.
 Eigen::Vector2d CmpFromForce(const Eigen::Vector3d& p_WCom, const Eigen::Vector3d& F_W, double z_plane);
 
-/// The time [s] a point at `p` moving at the constant velocity `v` takes to reach the polygon's
-/// boundary: the least t ≥ 0 with p + v t on the boundary. 0 when p is on the boundary or outside
+/// The time [s] a point at `p` moving at the constant velocity `v` takes to reach the boundary of a
+/// convex polygon (a support polygon, a ConvexHull; either orientation): the least t ≥ 0 with p + v t
+/// on the boundary. 0 when p is on the boundary or outside
 /// (already there); +inf when p is inside and v = 0 (never). NaN for an empty polygon or a
 /// non-finite input. A degenerate polygon (a point, a segment) has no inside: 0.
 double TimeToBoundary(PolygonView polygon, const Eigen::Vector2d& p, const Eigen::Vector2d& v);
