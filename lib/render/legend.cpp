@@ -155,7 +155,10 @@ LegendPlacement PlaceLegend(const Rect& plot, std::span<const double> text_width
     };
     for (const Rect& box : corners) {
       const std::size_t covered = CountCovered(box, marks);
-      const bool less = covered < best_covered || (covered == best_covered && area < best_area);
+      // A later place must cover clearly less (5 %) to win: between near-equal places the earlier
+      // one stays, so a data change of a fraction of a pixel never flips the legend to another corner.
+      const bool clearly_less = best_covered == std::numeric_limits<std::size_t>::max() || covered * 20 < best_covered * 19;
+      const bool less = clearly_less || (covered == best_covered && area < best_area);
       const bool better = (fits && !best_fits) || (fits == best_fits && less);
       if (better) {
         best = {box, size};

@@ -33,6 +33,8 @@ std::vector<std::string> SeriesNames(const ZmpAnalysis& a) {
     names.push_back("contact:" + foot.geometry.sensor);
   }
   for (const auto& entry : a.margins) names.push_back("margin:" + entry.first);
+  // The balance columns series.csv writes after the margins (balance.h).
+  names.insert(names.end(), {"com_vel", "dcm_omega", "dcm_vel", "dcm_time_to_boundary"});
   return names;
 }
 
@@ -46,6 +48,10 @@ py::dict Series(const std::shared_ptr<const ZmpAnalysis>& a) {
     out[py::str("contact:" + foot.geometry.sensor)] = BoolView(a, foot.contact.in_contact.data(), foot.contact.in_contact.size());
   }
   for (const auto& [name, margin] : a->margins) out[py::str("margin:" + name)] = Samples(a, margin);
+  out["com_vel"] = Zmp(a, a->reference.com_vel);
+  out["dcm_omega"] = Samples(a, a->balance.dcm_omega);
+  out["dcm_vel"] = Zmp(a, a->balance.dcm_vel);
+  out["dcm_time_to_boundary"] = Samples(a, a->balance.dcm_time_to_boundary);  // inf: inside and still
   return out;
 }
 
@@ -237,7 +243,8 @@ void RegisterAnalysis(py::module_& m) {
                              "Every series of series.csv by its name there: ZMPs and CoPs (n, 2) [m] "
                              "(\"zmp_full\", \"cop_exact:lfsensor\", ...), \"com\" and \"com_acc\" (n, 3) [m, "
                              "m/s^2], \"fz:SENSOR\" (n,) [N], \"contact:SENSOR\" (n,) bool, \"margin:SERIES\" (n,) "
-                             "[m]; NaN where undefined. Views with strides (the library stores x's then y's): "
+                             "[m], \"com_vel\" (n, 3) [m/s], \"dcm_omega\" (n,) [1/s], \"dcm_vel\" (n, 2) [m/s], "
+                             "\"dcm_time_to_boundary\" (n,) [s, inf: inside and still]; NaN where undefined. Views with strides (the library stores x's then y's): "
                              "np.ascontiguousarray copies.")
       .def_property_readonly("series_names", [](const AnalysisHandle& h) { return SeriesNames(*h.analysis); },
                              "The series' names in series.csv's column order")

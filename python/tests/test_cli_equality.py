@@ -34,8 +34,11 @@ CASES = [(t, "defaults") for t in SAMPLE_TRIALS] + [("walk4-stabilized", s) for 
 
 
 def cell(value):
-    """A number as the library's series.csv writes it: fmt's {:.9g}, "nan" when undefined."""
-    return format(value, ".9g") if math.isfinite(value) else "nan"
+    """A number as the library's series.csv writes it: fmt's {:.9g}, "nan" when undefined, "inf" for
+    the capture point's time to the boundary when it never reaches it."""
+    if math.isfinite(value):
+        return format(value, ".9g")
+    return "inf" if value == math.inf else "nan"
 
 
 @pytest.fixture(scope="module", params=CASES, ids=[f"{t}-{s}" for t, s in CASES])
