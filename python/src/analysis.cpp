@@ -136,7 +136,8 @@ py::list Steps(const ZmpAnalysis& a) {
 // The CLI's analysis flags (cli/analysis_options.cpp) as keywords; None keeps the library's default.
 struct Keywords {
   std::optional<double> lowpass_hz, base_lowpass_hz, sg_window, wrench_lowpass_hz, contact_on, contact_off,
-      min_contact, min_gap, max_zmp_speed, outside_sole, h_ref, plane_z, max_lag, max_logged_link_rms;
+      min_contact, min_gap, max_zmp_speed, outside_sole, h_ref, plane_z, max_lag, max_logged_link_rms,
+      dcm_height, xcom_length;
   std::optional<int> lowpass_order, sg_order;
   bool no_lowpass{false}, no_base_lowpass{false}, no_savitzky_golay{false}, no_mass_compensation{false};
   std::optional<std::vector<double>> sweep;
@@ -162,6 +163,8 @@ AnalysisOptions Resolve(const Keywords& k) {
   if (k.plane_z) o.plane_z_m = *k.plane_z;
   if (k.max_lag) o.max_lag_s = *k.max_lag;
   if (k.max_logged_link_rms) o.max_logged_link_rms_m = *k.max_logged_link_rms;
+  if (k.dcm_height) o.balance.dcm_height_m = *k.dcm_height;  // None: auto, as the CLI's default
+  if (k.xcom_length) o.balance.xcom_length_m = *k.xcom_length;
   if (k.sweep) o.sweep_thresholds_N = *k.sweep;
   // The CLI reads 0 as "not given" for these two; here a cut-off is a rate or None.
   if (k.base_lowpass_hz && !(*k.base_lowpass_hz > 0.0)) throw py::value_error("base_lowpass_hz: must be > 0 [Hz] (None: the motion's)");
@@ -222,6 +225,9 @@ std::string AnalyzeDoc() {
          "  sweep: force thresholds of the sensitivity sweep [N] ([" + sweep + "])\n"
          "  max_lag: cross-correlation lag range [s] (" + num(d.max_lag_s) + ")\n"
          "  max_logged_link_rms: the logged-link check's largest RMS [m] (" + num(d.max_logged_link_rms_m) + ")\n"
+         "  dcm_height: the capture point's h in ω = √(g/h) [m] (None: auto, the instantaneous CoM height above "
+         "the ZMP plane)\n"
+         "  xcom_length: Hof's pendulum length l of the XCoM [m] (None: the mean CoM height)\n"
          "Raises ValueError for a setting the library refuses (the CLI's exit 2) and ZmpkitError with every "
          "diagnostic when the trial cannot be analysed; warnings go to Python's warnings. The GIL is released "
          "while it runs, so analyses in threads run at once.";
@@ -306,7 +312,8 @@ void RegisterAnalysis(py::module_& m) {
          std::optional<double> min_gap, std::optional<double> max_zmp_speed, std::optional<double> outside_sole,
          std::optional<double> h_ref, std::optional<double> plane_z, bool no_mass_compensation,
          std::optional<std::vector<double>> sweep, std::optional<double> max_lag,
-         std::optional<double> max_logged_link_rms) {
+         std::optional<double> max_logged_link_rms, std::optional<double> dcm_height,
+         std::optional<double> xcom_length) {
         Keywords k;
         k.lowpass_hz = lowpass_hz;
         k.lowpass_order = lowpass_order;
@@ -329,6 +336,8 @@ void RegisterAnalysis(py::module_& m) {
         k.sweep = std::move(sweep);
         k.max_lag = max_lag;
         k.max_logged_link_rms = max_logged_link_rms;
+        k.dcm_height = dcm_height;
+        k.xcom_length = xcom_length;
         return AnalyzeTrial(trial, k);
       },
       py::arg("trial"), py::kw_only(), py::arg("lowpass_hz") = py::none(), py::arg("lowpass_order") = py::none(),
@@ -338,7 +347,8 @@ void RegisterAnalysis(py::module_& m) {
       py::arg("contact_off") = py::none(), py::arg("min_contact") = py::none(), py::arg("min_gap") = py::none(),
       py::arg("max_zmp_speed") = py::none(), py::arg("outside_sole") = py::none(), py::arg("h_ref") = py::none(),
       py::arg("plane_z") = py::none(), py::arg("no_mass_compensation") = false, py::arg("sweep") = py::none(),
-      py::arg("max_lag") = py::none(), py::arg("max_logged_link_rms") = py::none(), doc.c_str());
+      py::arg("max_lag") = py::none(), py::arg("max_logged_link_rms") = py::none(), py::arg("dcm_height") = py::none(),
+      py::arg("xcom_length") = py::none(), doc.c_str());
 }
 
 }  // namespace zmpkit::python

@@ -28,6 +28,7 @@ SETTINGS = {
         ["--no-lowpass", "--no-savitzky-golay", "--base-lowpass-hz", "5", "--h-ref", "0.55", "--plane-z", "0.001",
          "--max-logged-link-rms", "0.02"]),
     "no_base_lowpass": (dict(no_base_lowpass=True), ["--no-base-lowpass"]),
+    "balance": (dict(dcm_height=0.5, xcom_length=0.62), ["--dcm-height", "0.5", "--xcom-length", "0.62"]),
 }
 
 CASES = [(t, "defaults") for t in SAMPLE_TRIALS] + [("walk4-stabilized", s) for s in SETTINGS if s != "defaults"]

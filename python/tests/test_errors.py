@@ -92,6 +92,8 @@ def test_a_trial_without_a_model_cannot_be_analysed(monkeypatch):
     (dict(sg_order=20), "order"),
     (dict(base_lowpass_hz=0.0), "base_lowpass_hz: must be > 0"),
     (dict(wrench_lowpass_hz=-1.0), "wrench_lowpass_hz: must be > 0"),
+    (dict(dcm_height=-0.3), "capture-point height"),
+    (dict(xcom_length=0.0), "XCoM pendulum length"),
 ])
 def test_refused_settings_are_value_errors(walk4, keywords, message):
     with pytest.raises(ValueError, match=message):

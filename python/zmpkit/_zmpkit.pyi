@@ -169,7 +169,8 @@ def analyze(trial: Trial, *, lowpass_hz: Optional[float] = None, lowpass_order: 
             min_gap: Optional[float] = None, max_zmp_speed: Optional[float] = None,
             outside_sole: Optional[float] = None, h_ref: Optional[float] = None, plane_z: Optional[float] = None,
             no_mass_compensation: bool = False, sweep: Optional[Sequence[float]] = None,
-            max_lag: Optional[float] = None, max_logged_link_rms: Optional[float] = None) -> Analysis:
+            max_lag: Optional[float] = None, max_logged_link_rms: Optional[float] = None,
+            dcm_height: Optional[float] = None, xcom_length: Optional[float] = None) -> Analysis:
     """Analyses a trial (zmpkit analyze); each keyword is the CLI option of that name, None its default.
     Raises ValueError for a refused setting, ZmpkitError for a trial that cannot be analysed."""
 
