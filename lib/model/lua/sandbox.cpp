@@ -29,11 +29,12 @@ constexpr std::size_t kPrintedWidth = 300;
 constexpr int kMaxDepth = 100;            // table nesting copied out
 constexpr const char* kLoadedKey = "zmpkit.sandbox.loaded";
 
-enum class Abort { kNone, kInstructions, kMemory };
+enum class Abort { kNone, kInstructions, kMemory, kAllocated };
 
 struct Sandbox {
   LuaSandboxLimits limits;
   std::size_t used{0};
+  std::size_t allocated{0};  // over the run, freed or not (LuaSandboxLimits::allocated_bytes)
   std::uint64_t executed{0};
   Abort abort{Abort::kNone};  // once set, nothing in the sandbox can catch the error any more
   fs::path dir;               // the model's folder, canonical
@@ -87,6 +88,7 @@ void* Allocate(void* ud, void* ptr, std::size_t old_size, std::size_t new_size) 
   void* block = std::realloc(ptr, new_size);
   if (block == nullptr) return nullptr;
   s->used = s->used - old + new_size;
+  if (new_size > old) s->allocated += new_size - old;
   return block;
 }
 
@@ -102,6 +104,10 @@ int RaiseAbort(lua_State* L, lua_Debug* where) {
   if (s->abort == Abort::kMemory) {
     lua_pushfstring(L, "%s:%d: the model needs more than %d MiB, the sandbox's memory limit", src, line,
                     static_cast<int>(s->limits.memory_bytes >> 20));
+  } else if (s->abort == Abort::kAllocated) {
+    lua_pushfstring(L, "%s:%d: the model allocated more than %d MiB in all, the sandbox's limit (ever new strings "
+                    "built in a loop?)",
+                    src, line, static_cast<int>(std::min<std::size_t>(s->limits.allocated_bytes >> 20, 2'000'000'000)));
   } else {
     lua_pushfstring(L, "%s:%d: the model ran more than %d Lua instructions, the sandbox's limit (an endless loop?)",
                     src, line, static_cast<int>(std::min<std::uint64_t>(s->limits.instructions, 2'000'000'000)));
@@ -113,6 +119,8 @@ void CountHook(lua_State* L, lua_Debug* ar) {
   Sandbox* s = Of(L);
   s->executed += kHookEvery;
   if (s->executed > s->limits.instructions && s->abort == Abort::kNone) s->abort = Abort::kInstructions;
+  // Checked here, not in Allocate: a failed allocation would read as "out of memory".
+  if (s->allocated > s->limits.allocated_bytes && s->abort == Abort::kNone) s->abort = Abort::kAllocated;
   if (s->abort != Abort::kNone) RaiseAbort(L, ar);
 }
 

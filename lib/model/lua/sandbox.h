@@ -56,6 +56,10 @@ struct LuaValue {
 
 struct LuaSandboxLimits {
   std::size_t memory_bytes{128u << 20};          ///< everything the Lua state allocates
+  /// Everything it allocates over the run, freed or not: a loop that builds a megabyte string per
+  /// instruction and drops it stays under the memory and instruction limits and would still run
+  /// for hours (string.rep and concatenation copy in C).
+  std::size_t allocated_bytes{256u << 20};
   std::uint64_t instructions{ZMPKIT_LUA_INSTRUCTION_LIMIT};  ///< Lua VM instructions, required files included
   std::size_t file_bytes{16u << 20};             ///< each file the model runs
   std::size_t values{500'000};                   ///< values copied out of the result

@@ -1,0 +1,7 @@
+-- Work that neither grows memory nor runs many instructions: each turn builds a megabyte string in
+-- C (string.rep, then a concatenation) and drops it. Found by fuzz_model_lua.
+local s = "x"
+for i = 1, 1e9 do
+  local dropped = s .. string.rep("y", 1e6)
+end
+return { frames = {} }
