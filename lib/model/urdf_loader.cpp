@@ -590,6 +590,30 @@ bool UrdfReader::Build(const urdf::ModelInterface& urdf, RobotModel& model) {
                                 joint.name, joint.parent, joint.child));
     }
   }
+  // Our element walk and urdfdom's parse must name the same links and joints: a name holding
+  // tabs, carriage returns or line breaks (which XML's attribute normalization may change) can
+  // read differently in the two, and a lookup would then find nothing.
+  const auto printable = [](const std::string& name) {
+    std::string out;
+    for (char c : name) out += (c == '\r' ? std::string("\\r") : c == '\n' ? std::string("\\n") : c == '\t' ? std::string("\\t") : std::string(1, c));
+    return out;
+  };
+  for (const JointXml& joint : joints_) {
+    if (urdf.getJoint(joint.name) == nullptr) {
+      report_.Error(joint.element, printable(joint.name),
+                    fmt::format("urdfdom reads no joint named '{}' here (tabs, carriage returns or line breaks in "
+                                "a name read differently once XML normalizes them): expected a plain name",
+                                printable(joint.name)));
+    }
+  }
+  for (const LinkXml& link : links_) {
+    if (urdf.getLink(link.name) == nullptr) {
+      report_.Error(link.element, printable(link.name),
+                    fmt::format("urdfdom reads no link named '{}' here (tabs, carriage returns or line breaks in "
+                                "a name read differently once XML normalizes them): expected a plain name",
+                                printable(link.name)));
+    }
+  }
   if (report_.errors() > 0) return false;
   if (root_link.name == "world" && !massless_root) {
     report_.Warning(root_link.element, root_link.name,

@@ -484,7 +484,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BrokenCase{"two_roots.urdf", "<link name=\"b\"/>", "no parent joint"},
                       BrokenCase{"revolute_without_limit.urdf", "<joint name=\"j\"", "has no <limit>"},
                       BrokenCase{"not_urdf.urdf", "<mujoco", "<mujoco>"},
-                      BrokenCase{"sensor_on_missing_link.urdf", "no_such_link", "parent link 'no_such_link'"}),
+                      BrokenCase{"sensor_on_missing_link.urdf", "no_such_link", "parent link 'no_such_link'"},
+                      // Carriage returns in a name (found by fuzz_model_urdf: a null joint, a crash).
+                      BrokenCase{"control_chars_in_name.urdf", "<joint name=\"ab", "urdfdom reads no joint named 'ab\\n\\nfixed'"}),
     [](const ::testing::TestParamInfo<BrokenCase>& param_info) {
       std::string name = param_info.param.file;
       return name.substr(0, name.find('.'));
