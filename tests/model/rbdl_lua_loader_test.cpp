@@ -268,7 +268,7 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCase{"infinite_loop.lua", "Lua instructions, the sandbox's limit", "while true", ""},
         BrokenCase{"pcall_loop.lua", "Lua instructions, the sandbox's limit", "pcall(function", ""},
         BrokenCase{"memory_bomb.lua", "the sandbox's memory limit", "", ""},
-        BrokenCase{"string_churn.lua", "allocated more than 256 MiB in all, the sandbox's limit", "local dropped", ""},
+        BrokenCase{"string_churn.lua", "allocated more than 256 MiB in all, the sandbox's limit", "", ""},
         BrokenCase{"io_open.lua", "global 'io'", "io.open", ""},
         BrokenCase{"os_execute.lua", "global 'os'", "os.execute", ""},
         BrokenCase{"dofile.lua", "global 'dofile'", "dofile(", ""},

@@ -85,6 +85,11 @@ void* Allocate(void* ud, void* ptr, std::size_t old_size, std::size_t new_size) 
     return nullptr;
   }
   if (new_size > old && s->used - old + new_size > s->limits.memory_bytes) return nullptr;
+  // Refused here, at once: a hook would see it only every kHookEvery instructions, gigabytes later.
+  if (new_size > old && s->allocated + (new_size - old) > s->limits.allocated_bytes) {
+    if (s->abort == Abort::kNone) s->abort = Abort::kAllocated;
+    return nullptr;
+  }
   void* block = std::realloc(ptr, new_size);
   if (block == nullptr) return nullptr;
   s->used = s->used - old + new_size;
@@ -119,8 +124,6 @@ void CountHook(lua_State* L, lua_Debug* ar) {
   Sandbox* s = Of(L);
   s->executed += kHookEvery;
   if (s->executed > s->limits.instructions && s->abort == Abort::kNone) s->abort = Abort::kInstructions;
-  // Checked here, not in Allocate: a failed allocation would read as "out of memory".
-  if (s->allocated > s->limits.allocated_bytes && s->abort == Abort::kNone) s->abort = Abort::kAllocated;
   if (s->abort != Abort::kNone) RaiseAbort(L, ar);
 }
 
@@ -577,7 +580,11 @@ LuaRunResult RunLuaSandboxed(const std::filesystem::path& path, const std::strin
   const int status = lua_pcall(L, 0, 2, 0);
   if (status != LUA_OK) {
     std::string message;
-    if (status == LUA_ERRMEM || s.abort == Abort::kMemory) {
+    if (s.abort == Abort::kAllocated) {
+      message = fmt::format("the model allocated more than {} MiB in all, the sandbox's limit (ever new strings "
+                            "built in a loop?)",
+                            limits.allocated_bytes >> 20);
+    } else if (status == LUA_ERRMEM || s.abort == Abort::kMemory) {
       message = fmt::format("the model needs more than {} MiB, the sandbox's memory limit", limits.memory_bytes >> 20);
     } else if (lua_type(L, -1) == LUA_TSTRING) {
       std::size_t length = 0;
