@@ -28,11 +28,11 @@ build_packages=(
   libavcodec-dev libavformat-dev libavutil-dev  # H.264 MP4 video (FFmpeg's libraries, libx264)
   libopencv-core-dev libopencv-imgproc-dev      # compositing video frames; PSNR/SSIM of golden images
   libx11-dev                                    # zmpkit view's window (Xlib; viewer/x11_window.cpp only)
-  pybind11-dev python3-dev python3-numpy        # the Python module (import zmpkit): pybind11, the Python headers, numpy arrays
   libgtest-dev libgmock-dev libbenchmark-dev    # configuring: the release preset finds GoogleTest and Benchmark (headers + static libs, small)
 )
 
-# Only the tests, benchmarks and fuzzers: tools they run, none of them linked into zmpkit.
+# Only the second command: tools the tests, benchmarks and fuzzers run, and the Python module's
+# build (none of them linked into the zmpkit executable).
 test_packages=(
   poppler-utils                                 # tests: pdffonts checks the figures' PDFs embed no Type 3 font
   ffmpeg                                        # tests: ffprobe checks the videos' frame count and duration
@@ -41,6 +41,10 @@ test_packages=(
   chromium chromium-driver python3              # tests: the report's site checked in headless Chromium (WebDriver, tests/reports/browser_check.py)
   bc time                                       # bench/report_bench.sh: timing the report runs
   python3-pytest python3-matplotlib             # tests: the Python module's pytest tests; docs/python.md's example plots with matplotlib
+  # The Python module (import zmpkit), built by the second command's full build: pybind11, the Python
+  # headers, numpy arrays. Without them `cmake --preset release` skips the module with a message, so
+  # the first command (the zmpkit executable only) does not install them.
+  pybind11-dev python3-dev python3-numpy
 )
 
 packages=("${build_packages[@]}")
