@@ -11,6 +11,13 @@ std::string_view ToString(Role role) {
     case Role::kJointPositions: return "joint_positions";
     case Role::kJointVelocities: return "joint_velocities";
     case Role::kJointTorques: return "joint_torques";
+    case Role::kJointAccelerations: return "joint_accelerations";
+    case Role::kBaseLinearVelocity: return "base_linear_velocity";
+    case Role::kBaseAngularVelocity: return "base_angular_velocity";
+    case Role::kBaseLinearAcceleration: return "base_linear_acceleration";
+    case Role::kBaseAngularAcceleration: return "base_angular_acceleration";
+    case Role::kImuAngularVelocity: return "imu_angular_velocity";
+    case Role::kImuLinearAcceleration: return "imu_linear_acceleration";
     case Role::kBasePosition: return "base_position";
     case Role::kBaseRpy: return "base_rpy";
     case Role::kBaseQuaternion: return "base_quaternion";

@@ -25,6 +25,13 @@ enum class Role {
   kJointPositions,   ///< q [rad or m], one component per joint, matched to the model by name
   kJointVelocities,  ///< [rad/s or m/s]
   kJointTorques,     ///< [N·m or N]
+  kJointAccelerations,      ///< [rad/s² or m/s²], logged (used instead of differentiating q: --derivatives)
+  kBaseLinearVelocity,      ///< v_WB [m/s], the base origin's velocity in world
+  kBaseAngularVelocity,     ///< ω_WB [rad/s], in world (frame W) or in the base frame (frame B)
+  kBaseLinearAcceleration,  ///< a_WB [m/s²], the base origin's acceleration in world
+  kBaseAngularAcceleration, ///< α_WB [rad/s²], in world (frame W) or in the base frame (frame B)
+  kImuAngularVelocity,      ///< an IMU's gyroscope [rad/s] in its own frame; qualifier = IMU (sensor or link) name
+  kImuLinearAcceleration,   ///< an IMU's accelerometer (specific force) [m/s²] in its frame; qualifier = IMU name
   kBasePosition,     ///< p_WB [m]
   kBaseRpy,          ///< roll, pitch, yaw of R_WB [rad]
   kBaseQuaternion,   ///< quat_WB (w, x, y, z)
