@@ -194,7 +194,8 @@ AnalysisHandle AnalyzeTrial(const TrialHandle& trial, const Keywords& keywords) 
   }
   if (!analysis) RaiseWithDiagnostics("cannot analyse the trial " + trial.path, sink.diagnostics());
   EmitWarnings(sink.diagnostics());
-  return AnalysisHandle{std::make_shared<const ZmpAnalysis>(std::move(*analysis)), sink.diagnostics(), std::string()};
+  return AnalysisHandle{std::make_shared<const ZmpAnalysis>(std::move(*analysis)), sink.diagnostics(), std::string(),
+                        trial.imported, trial.path};
 }
 
 std::string AnalyzeDoc() {

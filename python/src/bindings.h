@@ -49,6 +49,9 @@ struct AnalysisHandle {
   std::shared_ptr<const ZmpAnalysis> analysis;
   std::vector<Diagnostic> diagnostics;
   std::string metrics_json;  ///< metrics.json's text, made on first use
+  /// The trial it analysed (Fig.1 draws its robot in 3-D) and its path as the user named it.
+  std::shared_ptr<const ImportedTrial> trial;
+  std::string trial_path;
 };
 
 /// zmpkit.ZmpkitError and zmpkit.ZmpkitWarning, made in module.cpp.

@@ -1,7 +1,8 @@
-// zmpkit.figures and zmpkit.Figure: the 2-D figure set of an analysis (render/figures.h), each figure
-// drawn by the library's cairo renderer to PNG, PDF or SVG (files or bytes; a notebook shows
-// `_repr_png_`), with the numbers behind it as CSV. Fig.1 (the robot in 3-D) needs the trial and is
-// `zmpkit figures`' only.
+// zmpkit.figures and zmpkit.Figure: the figure set of an analysis (render/figures.h) with Fig.1, the
+// robot in 3-D (render/robot_figure.h), each figure drawn by the library's cairo renderer to PNG, PDF
+// or SVG (files or bytes; a notebook shows `_repr_png_`), with the numbers behind it as CSV.
+
+#include <functional>
 
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
@@ -9,13 +10,30 @@
 #include "bindings.h"
 #include "zmpkit/render/cairo_renderer.h"
 #include "zmpkit/render/figures.h"
+#include "zmpkit/render/robot_figure.h"
 
 namespace zmpkit::python {
 namespace {
 
 struct FigureHandle {
   std::shared_ptr<const render::FigureWithData> figure;
+  /// Fig.1 only: the figure with its 3-D image drawn at an image dpi (nullopt + reason when it cannot
+  /// be). Its image is raster, so each format and dpi redraws it at the resolution zmpkit figures
+  /// uses for them (RobotFigureImageDpi): the bytes are the CLI's. `figure` is the one for a PNG at the default dpi.
+  std::function<std::optional<render::FigureWithData>(double image_dpi, std::string& reason)> redraw;
 };
+
+// The figure to draw in `format` at `options`: the handle's own, or Fig.1 redrawn into `holder`.
+const render::Figure& FigureFor(const FigureHandle& h, render::ImageFormat format, const render::RenderOptions& options,
+                                std::optional<render::FigureWithData>& holder) {
+  if (!h.redraw) return h.figure->figure;
+  const double image_dpi = render::RobotFigureImageDpi(format, options);
+  if (image_dpi == render::RobotFigureImageDpi(render::ImageFormat::kPng, render::RenderOptions{})) return h.figure->figure;
+  std::string reason;
+  holder = h.redraw(image_dpi, reason);
+  if (!holder) throw py::value_error("cannot draw " + h.figure->figure.name + ": " + reason);
+  return holder->figure;
+}
 
 render::ImageFormat FormatNamed(const std::string& name) {
   const std::optional<render::ImageFormat> format = render::FormatFromExtension(name);
@@ -34,11 +52,14 @@ render::RenderOptions Options(double dpi) {
 py::bytes Render(const FigureHandle& h, render::ImageFormat format, double dpi) {
   const render::RenderOptions options = Options(dpi);
   std::string bytes;
+  std::optional<render::FigureWithData> holder;
+  const render::Figure* figure = nullptr;
   {
     py::gil_scoped_release unlocked;
-    bytes = render::RenderToBytes(h.figure->figure, format, options);
+    figure = &FigureFor(h, format, options, holder);
+    bytes = render::RenderToBytes(*figure, format, options);
   }
-  if (bytes.empty()) throw py::value_error(render::CheckRenderable(h.figure->figure, format, options));
+  if (bytes.empty()) throw py::value_error(render::CheckRenderable(*figure, format, options));
   return py::bytes(bytes);
 }
 
@@ -47,11 +68,60 @@ void Save(const FigureHandle& h, const std::filesystem::path& path, double dpi) 
   const render::RenderOptions options = Options(dpi);
   CollectingSink sink;
   bool ok = false;
+  std::optional<render::FigureWithData> holder;
   {
     py::gil_scoped_release unlocked;
-    ok = render::RenderFigure(h.figure->figure, format, path, options, sink);
+    ok = render::RenderFigure(FigureFor(h, format, options, holder), format, path, options, sink);
   }
   if (!ok) RaiseWithDiagnostics("cannot draw " + path.string(), sink.diagnostics());
+}
+
+void Warn(const std::string& trial_name, const std::string& text) {
+  Diagnostic note{Severity::kNote, trial_name, 0, 0, "", text};
+  if (PyErr_WarnEx(WarningType().ptr(), Format(note).c_str(), 3) != 0) throw py::error_already_set();
+}
+
+// Fig.1 as zmpkit figures makes it (cli/figures.cpp), or nullopt after a warning saying why it was
+// skipped. The scene builder keeps the trial's model; the closure keeps the trial and the analysis.
+std::optional<FigureHandle> Fig1(const AnalysisHandle& a, double t, const std::string& camera, const std::string& column) {
+  if (!a.trial) return std::nullopt;
+  const std::optional<render::CameraPreset> preset = render::CameraPresetFromString(camera);
+  if (!preset) throw py::value_error("fig1_camera: '" + camera + "' is not a camera preset");
+  render::RobotFigureOptions options;
+  options.t = t;
+  options.preset = *preset;
+  options.column = column == "double" ? render::FigureSetOptions::Column::kDouble : render::FigureSetOptions::Column::kSingle;
+  CollectingSink notes;
+  std::optional<render::RobotSceneBuilder> builder;
+  {
+    py::gil_scoped_release unlocked;
+    builder = render::RobotSceneBuilder::Create(a.trial->trial, *a.analysis, notes, a.trial_path);
+  }
+  for (const Diagnostic& d : notes.diagnostics()) {
+    if (PyErr_WarnEx(WarningType().ptr(), Format(d).c_str(), 3) != 0) throw py::error_already_set();
+  }
+  const std::string name = a.analysis->trial_name;
+  if (!builder) {
+    Warn(name, std::string("skipped ") + render::kFig1Name + ": the 3-D scene cannot be made (see above)");
+    return std::nullopt;
+  }
+  FigureHandle h;
+  h.redraw = [builder = std::make_shared<const render::RobotSceneBuilder>(std::move(*builder)), analysis = a.analysis,
+              trial = a.trial, options](double image_dpi, std::string& reason) {
+    return render::BuildRobotModelFigure(*builder, *analysis, options, render::RenderOptions{}, image_dpi, reason);
+  };
+  std::string reason;
+  std::optional<render::FigureWithData> figure;
+  {
+    py::gil_scoped_release unlocked;
+    figure = h.redraw(render::RobotFigureImageDpi(render::ImageFormat::kPng, render::RenderOptions{}), reason);
+  }
+  if (!figure) {
+    Warn(name, std::string("skipped ") + render::kFig1Name + ": " + reason);
+    return std::nullopt;
+  }
+  h.figure = std::make_shared<const render::FigureWithData>(std::move(*figure));
+  return h;
 }
 
 void WriteText(const std::filesystem::path& path, const std::string& text) {
@@ -60,7 +130,8 @@ void WriteText(const std::filesystem::path& path, const std::string& text) {
 
 py::dict Figures(const AnalysisHandle& a, const std::optional<std::filesystem::path>& out,
                  const std::vector<std::string>& formats, double dpi, const std::string& column,
-                 const std::optional<std::pair<double, double>>& window) {
+                 const std::optional<std::pair<double, double>>& window, bool fig1, std::optional<double> fig1_time,
+                 const std::string& fig1_camera) {
   render::FigureSetOptions set_options;
   if (column != "single" && column != "double") throw py::value_error("column: expected \"single\" or \"double\"");
   set_options.column = column == "double" ? render::FigureSetOptions::Column::kDouble : render::FigureSetOptions::Column::kSingle;
@@ -78,9 +149,14 @@ py::dict Figures(const AnalysisHandle& a, const std::optional<std::filesystem::p
     set = render::BuildFigureSet(*a.analysis, set_options);
   }
   py::dict figures;
+  if (fig1) {
+    if (std::optional<FigureHandle> h = Fig1(a, fig1_time.value_or(std::numeric_limits<double>::quiet_NaN()), fig1_camera, column)) {
+      figures[py::str(render::kFig1Name)] = std::move(*h);
+    }
+  }
   for (render::FigureWithData& figure : set.figures) {
     const std::string name = figure.figure.name;
-    figures[py::str(name)] = FigureHandle{std::make_shared<const render::FigureWithData>(std::move(figure))};
+    figures[py::str(name)] = FigureHandle{std::make_shared<const render::FigureWithData>(std::move(figure)), {}};
   }
   if (out) {
     std::filesystem::create_directories(*out);
@@ -92,9 +168,10 @@ py::dict Figures(const AnalysisHandle& a, const std::optional<std::filesystem::p
         file += "." + std::string(render::Extension(format));
         CollectingSink sink;
         bool ok = false;
+        std::optional<render::FigureWithData> holder;
         {
           py::gil_scoped_release unlocked;
-          ok = render::RenderFigure(h.figure->figure, format, file, options, sink);
+          ok = render::RenderFigure(FigureFor(h, format, options, holder), format, file, options, sink);
         }
         if (!ok) RaiseWithDiagnostics("cannot draw " + file.string(), sink.diagnostics());
       }
@@ -104,10 +181,7 @@ py::dict Figures(const AnalysisHandle& a, const std::optional<std::filesystem::p
     }
   }
   // A figure without its data (no foot sensors: no Fig.6) is left out, as zmpkit figures notes.
-  for (const std::string& reason : set.skipped) {
-    Diagnostic note{Severity::kNote, a.analysis->trial_name, 0, 0, "", "skipped " + reason};
-    if (PyErr_WarnEx(WarningType().ptr(), Format(note).c_str(), 2) != 0) throw py::error_already_set();
-  }
+  for (const std::string& reason : set.skipped) Warn(a.analysis->trial_name, "skipped " + reason);
   return figures;
 }
 
@@ -135,11 +209,15 @@ void RegisterFigures(py::module_& m) {
 
   m.def("figures", &Figures, py::arg("analysis"), py::arg("out") = py::none(), py::kw_only(),
         py::arg("formats") = std::vector<std::string>{"png", "pdf", "svg"}, py::arg("dpi") = 300.0,
-        py::arg("column") = "single", py::arg("window") = py::none(),
-        "The 2-D figure set of an analysis (zmpkit figures without Fig.1, which needs the trial's 3-D scene) as "
-        "a dict of name -> Figure. With out, also writes each figure in each of formats (png, pdf, svg; PNG at "
-        "dpi) and its CSV there, as zmpkit figures does. column \"single\" (84 mm) or \"double\" (174 mm); window "
-        "(t0, t1) [s] limits the time plots. Figures without data are left out, each with a ZmpkitWarning naming why.");
+        py::arg("column") = "single", py::arg("window") = py::none(), py::arg("fig1") = true,
+        py::arg("fig1_time") = py::none(), py::arg("fig1_camera") = "three-quarter",
+        "The figure set of an analysis, as zmpkit figures makes it, as a dict of name -> Figure: Fig.1 "
+        "(fig1_robot_model, the robot in 3-D at fig1_time [s], None: the first valid sample, seen from the "
+        "fig1_camera preset; fig1=False leaves it out) and the 2-D figures. With out, also writes each figure in "
+        "each of formats (png, pdf, svg; PNG at dpi) and its CSV there, as zmpkit figures does. column \"single\" "
+        "(84 mm) or \"double\" (174 mm); window (t0, t1) [s] limits the time plots. Figures without data are left "
+        "out, each with a ZmpkitWarning naming why. Fig.1's 3-D image is raster: each format and dpi redraws it "
+        "at the resolution the CLI uses for them.");
 }
 
 }  // namespace zmpkit::python

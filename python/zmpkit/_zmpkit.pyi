@@ -194,8 +194,11 @@ class Figure:
 
 def figures(analysis: Analysis, out: Optional[_Path] = None, *, formats: Sequence[str] = ("png", "pdf", "svg"),
             dpi: float = 300.0, column: str = "single",
-            window: Optional[tuple[float, float]] = None) -> dict[str, Figure]:
-    """The 2-D figure set (zmpkit figures without Fig.1) by name; with out, also written there as the CLI writes it."""
+            window: Optional[tuple[float, float]] = None, fig1: bool = True, fig1_time: Optional[float] = None,
+            fig1_camera: str = "three-quarter") -> dict[str, Figure]:
+    """The figure set by name, as zmpkit figures makes it: Fig.1 (fig1_robot_model, the robot in 3-D at fig1_time,
+    None: the first valid sample; fig1_camera: front, side, three-quarter or top; fig1=False leaves it out) and the
+    2-D figures; with out, also written there as the CLI writes it."""
 
 def report(trials: Sequence[_Path] = (), out: _Path = "report", *, batch: Optional[_Path] = None,
            jobs: Optional[int] = None, force: bool = False,
