@@ -20,18 +20,30 @@ include(cmake/ZmpkitTargets.cmake)
 # Every dependency is a Debian package installed by scripts/setup.sh: nothing is downloaded here.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
-find_package(mujoco REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
+# The graphics (figures, video, viewer, reports) and the sample simulator are built when their
+# packages are installed (cmake/ZmpkitFeatures.cmake): the README's first command installs the core only.
+include(cmake/ZmpkitFeatures.cmake)
+# The tests, the benchmarks and the Python module exercise every part: a build without one skips them.
+set(ZMPKIT_FULL_BUILD OFF)
+if(ZMPKIT_HAVE_GRAPHICS AND ZMPKIT_HAVE_SIMULATOR)
+  set(ZMPKIT_FULL_BUILD ON)
+endif()
+
 add_subdirectory(lib)
-add_subdirectory(viewer)  # zmpkit view (issue #7): linked by the cli
-add_subdirectory(reports)  # zmpkit_reports: batch reports (zmpkit report)
+if(ZMPKIT_HAVE_GRAPHICS)
+  add_subdirectory(viewer)  # zmpkit view (issue #7): linked by the cli
+  add_subdirectory(reports)  # zmpkit_reports: batch reports (zmpkit report)
+endif()
 add_subdirectory(cli)
 add_subdirectory(samples)
 
-if(ZMPKIT_BUILD_TESTS)
+if(ZMPKIT_BUILD_TESTS AND NOT ZMPKIT_FULL_BUILD)
+  message(STATUS "zmpkit tests: not configured, they need the graphics and the simulator (bash scripts/setup.sh --tests)")
+elseif(ZMPKIT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
@@ -39,8 +51,10 @@ if(ZMPKIT_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
 # After enable_testing(): python/tests adds the module's pytest tests to ctest.
-add_subdirectory(python)  # import zmpkit (issue #22): when pybind11 and the Python headers are found
-if(ZMPKIT_BUILD_BENCH)
+if(ZMPKIT_FULL_BUILD)
+  add_subdirectory(python)  # import zmpkit (issue #22): when pybind11 and the Python headers are found
+endif()
+if(ZMPKIT_BUILD_BENCH AND ZMPKIT_FULL_BUILD)
   add_subdirectory(bench)
 endif()
 

@@ -16,6 +16,7 @@ enum ExitCode : int {
   kOutputFailed = 4,       ///< an output could not be written
   kNoDisplay = 5,          ///< `zmpkit view`: no X display for the window (the headless --out needs none)
   kTrialsAndGateFailed = 6,  ///< `zmpkit report`: some trials failed (3) and a gate failed on others (1)
+  kNotBuilt = 7,           ///< the verb's part is not in this build (graphics or simulator: cli/not_built.h)
   kInternalError = 70,     ///< a bug in zmpkit (EX_SOFTWARE)
 };
 

@@ -1,17 +1,15 @@
 // `zmpkit info TRIAL [--json]`: what an import read, file by file (rows read and dropped and why,
 // values masked, time span, rate, gaps, channels), the resamplings onto the time base, and the
 // inputs it could not map; the model joints the log lacks and the logged joints no model joint
-// has; what the trial resolved (info_resolved.h); a ROS bag's topics (bag_info.cpp). Also registers
+// has; what the trial resolved (zmpkit/io/import_report.h); a ROS bag's topics (bag_info.cpp). Also registers
 // `zmpkit export` (export.cpp).
 
 #include <string>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "bag_info.h"
 #include "exit_codes.h"
-#include "info_resolved.h"
 #include "time_base_options.h"
 #include "verbs.h"
 #include "zmpkit/io/bag_info.h"
@@ -32,57 +30,6 @@ struct InfoOptions {
   bool json{false};
   TimeBaseCommandLine time_base;
 };
-
-nlohmann::json ReportJson(const ImportReport& report, const Trial& trial) {
-  nlohmann::json files = nlohmann::json::array();
-  for (const FileReport& f : report.files) {
-    nlohmann::json gaps = nlohmann::json::array();
-    for (const TimeGap& g : f.gaps) gaps.push_back({{"t_before", g.t_before}, {"t_after", g.t_after}, {"line", g.line}});
-    files.push_back({{"path", f.path},
-                     {"format", f.format},
-                     {"lines", f.lines},
-                     {"rows_read", f.rows_read},
-                     {"rows_kept", f.rows_kept},
-                     {"rows_dropped", f.rows_dropped},
-                     {"rows_dropped_total", f.dropped_total()},
-                     {"values_masked", f.values_masked},
-                     {"columns", f.columns},
-                     {"t_first", f.t_first},
-                     {"t_last", f.t_last},
-                     {"rate_hz", f.rate_hz},
-                     {"gaps", gaps},
-                     {"channels", f.channels}});
-  }
-  nlohmann::json resamplings = nlohmann::json::array();
-  for (const Resampling& r : report.resamplings) {
-    resamplings.push_back({{"channel", r.channel}, {"from", r.from}, {"method", r.method}, {"masked", r.masked}});
-  }
-  nlohmann::json channels = nlohmann::json::array();
-  for (const Channel& c : trial.channels()) {
-    channels.push_back({{"role", ToString(c.key.role)},
-                        {"qualifier", c.key.qualifier},
-                        {"frame", c.frame},
-                        {"source", c.source},
-                        {"components", c.series.component_names()},
-                        {"masked", c.series.masked_count()}});
-  }
-  return {{"trial", report.trial_path},
-          {"name", trial.name()},
-          {"format", report.format},
-          {"samples", trial.size()},
-          {"t_first", trial.size() ? trial.time().t.front() : 0.0},
-          {"t_last", trial.size() ? trial.time().t.back() : 0.0},
-          {"model", trial.model() ? trial.model()->name : ""},
-          {"files", files},
-          {"resamplings", resamplings},
-          {"channels", channels},
-          {"unknown", report.unknown},
-          {"notes", report.notes},
-          {"missing_joints", report.missing_joints},
-          {"held_joints", report.held_joints},
-          {"unmatched_joints", report.unmatched_joints},
-          {"resolved", ResolvedJson(trial)}};
-}
 
 // The trial's channels as imported (after resampling onto the time base), each with its masked
 // count, as the JSON's "channels" gives them.
@@ -138,7 +85,7 @@ void RegisterIoVerbs(CLI::App& app, VerbRunner& runner) {
                                                              options->time_base);
       if (!imported) return static_cast<int>(kBadInput);
       if (options->json) {
-        fmt::print("{}\n", ReportJson(imported->report, imported->trial).dump(2));
+        fmt::print("{}\n", ImportReportJson(imported->report, imported->trial));
       } else {
         fmt::print("{}", DescribeReport(imported->report));
         fmt::print("{}", DescribeChannels(imported->trial));

@@ -33,6 +33,7 @@ std::string ExitCodesText() {
          "  4   an output could not be written\n"
          "  5   zmpkit view: no display for the window\n"
          "  6   zmpkit report: some trials failed (3) and a quality gate failed on others (1)\n"
+         "  7   the verb is not in this build (its packages were not installed: scripts/setup.sh --tests)\n"
          "  70  internal error: a bug in zmpkit\n";
 }
 

@@ -2,7 +2,11 @@
 # find_package(zmpkit) and link zmpkit::core (tests/find-package/ is such a consumer).
 include(CMakePackageConfigHelpers)
 
-install(TARGETS zmpkit_core zmpkit_render zmpkit_build_flags EXPORT zmpkitTargets
+set(zmpkit_installed_libraries zmpkit_core zmpkit_build_flags)
+if(ZMPKIT_HAVE_GRAPHICS)
+  list(APPEND zmpkit_installed_libraries zmpkit_render)
+endif()
+install(TARGETS ${zmpkit_installed_libraries} EXPORT zmpkitTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -75,4 +75,6 @@ target_link_libraries(zmpkit_core
   PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 PkgConfig::lua sdformat12::sdformat12)
 add_subdirectory(io)  # importers, manifests, export (lib/io/CMakeLists.txt)
 add_subdirectory(analysis)  # ZMPs, filters, contact, support polygons, metrics (lib/analysis/CMakeLists.txt)
-add_subdirectory(render)  # zmpkit::render: the figure set and the cairo renderer (lib/render/CMakeLists.txt)
+if(ZMPKIT_HAVE_GRAPHICS)
+  add_subdirectory(render)  # zmpkit::render: the figure set and the cairo renderer (lib/render/CMakeLists.txt)
+endif()

@@ -25,6 +25,7 @@ target_sources(zmpkit_core PRIVATE
   hrpsys_datalogger_importer.cpp
   hrpsys_seqplay_importer.cpp
   import_report.cpp
+  import_report_json.cpp  # zmpkit info --json and Trial.report: one document
   line_reader.cpp
   manifest.cpp
   manifest_importer.cpp

@@ -43,58 +43,10 @@ std::string KeyOf(const Channel& c) {
   return key;
 }
 
-py::dict ReportDict(const ImportReport& r) {
-  py::list files;
-  for (const FileReport& f : r.files) {
-    py::list gaps;
-    for (const TimeGap& g : f.gaps) gaps.append(py::dict(py::arg("t_before") = g.t_before, py::arg("t_after") = g.t_after, py::arg("line") = g.line));
-    py::dict d;
-    d["path"] = f.path;
-    d["format"] = f.format;
-    d["lines"] = f.lines;
-    d["rows_read"] = f.rows_read;
-    d["rows_kept"] = f.rows_kept;
-    d["rows_dropped"] = f.rows_dropped;
-    d["rows_dropped_total"] = f.dropped_total();
-    d["values_masked"] = f.values_masked;
-    d["columns"] = f.columns;
-    d["t_first"] = f.t_first;
-    d["t_last"] = f.t_last;
-    d["rate_hz"] = f.rate_hz;
-    d["gaps"] = gaps;
-    d["channels"] = f.channels;
-    files.append(d);
-  }
-  py::list resamplings;
-  for (const Resampling& s : r.resamplings) {
-    resamplings.append(py::dict(py::arg("channel") = s.channel, py::arg("from") = s.from, py::arg("method") = s.method,
-                                py::arg("masked") = s.masked));
-  }
-  const TimeBaseChange& tb = r.time_base;
-  py::dict time_base;
-  time_base["method"] = tb.method;
-  time_base["samples_logged"] = tb.samples_logged;
-  time_base["samples"] = tb.samples;
-  time_base["min_step_s"] = tb.min_step_s;
-  time_base["median_step_s"] = tb.median_step_s;
-  time_base["max_step_s"] = tb.max_step_s;
-  time_base["irregular_steps"] = tb.irregular_steps;
-  time_base["rate_hz"] = tb.rate_hz;
-  time_base["max_shift_s"] = tb.max_shift_s;
-  time_base["masked_in_gaps"] = tb.masked_in_gaps;
-  py::dict d;
-  d["trial"] = r.trial_path;
-  d["format"] = r.format;
-  d["files"] = files;
-  d["resamplings"] = resamplings;
-  d["unknown"] = r.unknown;
-  d["time_base"] = time_base;
-  d["notes"] = r.notes;
-  d["joints_checked"] = r.joints_checked;
-  d["missing_joints"] = r.missing_joints;
-  d["held_joints"] = r.held_joints;
-  d["unmatched_joints"] = r.unmatched_joints;
-  d["text"] = DescribeReport(r);
+// zmpkit info --json's document (the library makes it for both), with the text zmpkit info prints.
+py::dict ReportDict(const ImportedTrial& imported) {
+  py::dict d = py::module_::import("json").attr("loads")(ImportReportJson(imported.report, imported.trial));
+  d["text"] = DescribeReport(imported.report);
   return d;
 }
 
@@ -217,7 +169,7 @@ void RegisterTrial(py::module_& m) {
                             py::arg("fixed_base") = s.fixed_base);
           },
           "gravity [m/s^2], zmp_plane_height [m] (z of the ZMP plane in world), fixed_base")
-      .def_property_readonly("report", [](const TrialHandle& h) { return ReportDict(h.imported->report); },
+      .def_property_readonly("report", [](const TrialHandle& h) { return ReportDict(*h.imported); },
                              "What the import read, dropped, masked and resampled, per file (`zmpkit info`); "
                              "\"text\" is its printed form")
       .def_property_readonly("diagnostics", [](const TrialHandle& h) { return h.diagnostics; },

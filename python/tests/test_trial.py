@@ -28,14 +28,11 @@ def test_trial_matches_info_json(name):
         assert c.values.dtype == np.float64
         np.testing.assert_array_equal(c.valid, np.isfinite(c.values))
         assert len(c.units) == len(c.components)
-    report = trial.report
-    assert report["format"] == info["format"]
-    for mine, theirs in zip(report["files"], info["files"], strict=True):
-        for key in ("path", "format", "lines", "rows_read", "rows_kept", "rows_dropped", "values_masked", "t_first",
-                    "t_last", "rate_hz", "channels"):
-            assert mine[key] == theirs[key], key
-    assert report["unknown"] == info["unknown"] and report["notes"] == info["notes"]
-    assert "rows" in report["text"]
+    # The report is zmpkit info --json's document, key for key (one making in the library), plus its text.
+    report = dict(trial.report)
+    assert "rows" in report.pop("text")
+    assert report == info
+    assert report["time_base"]["method"] == "as logged" and report["resolved"]["feet"]
 
 
 def test_units_and_frames(walk4):

@@ -110,7 +110,8 @@ class Trial:
     def settings(self) -> dict[str, Any]: ...
     @property
     def report(self) -> dict[str, Any]:
-        """What the import read, dropped, masked and resampled, per file; "text" is its printed form."""
+        """zmpkit info --json's document: what the import read, dropped, masked and resampled per file, the time
+        base, the channels, the joints and what the trial resolved; "text" is zmpkit info's report text."""
     @property
     def diagnostics(self) -> list[Diagnostic]: ...
 

@@ -77,4 +77,16 @@ struct ImportReport {
 /// A plain-text rendering of the report, one file per block, for `zmpkit info`.
 std::string DescribeReport(const ImportReport& report);
 
+class Trial;
+
+/// What the import resolved of the trial's model, as `zmpkit info` prints it: each foot's sensor (link,
+/// pose in the link, side and where the side came from, wrench frame), each sole (link, pose,
+/// polygon), and the ZMP plane against the soles' height at q = 0 in the model's default base pose.
+std::string DescribeResolved(const Trial& trial);
+
+/// `zmpkit info --json`'s document (indented by 2): the report, the trial's channels as imported
+/// with their masked counts, and what it resolved (`resolved`, null without a model). The Python
+/// module's Trial.report is this document. (import_report_json.cpp)
+std::string ImportReportJson(const ImportReport& report, const Trial& trial);
+
 }  // namespace zmpkit

@@ -1,15 +1,19 @@
-#include "info_resolved.h"
+// `zmpkit info`'s JSON document and its text of what the trial resolved (import_report.h): one
+// making for the CLI and the Python module's Trial.report, so both say the same.
 
 #include <cmath>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
 
 #include "zmpkit/analysis/motion.h"
+#include "zmpkit/core/trial.h"
+#include "zmpkit/io/import_report.h"
 #include "zmpkit/model/kinematics.h"
 #include "zmpkit/model/robot_model.h"
 
-namespace zmpkit::cli {
+namespace zmpkit {
 
 namespace {
 
@@ -80,6 +84,8 @@ std::string DescribeResolved(const Trial& trial) {
   return out;
 }
 
+namespace {
+
 nlohmann::json ResolvedJson(const Trial& trial) {
   if (!trial.model()) return nullptr;
   const RobotModel& model = *trial.model();
@@ -115,4 +121,71 @@ nlohmann::json ResolvedJson(const Trial& trial) {
           {"zmp_plane_z_m", trial.settings().zmp_plane_height}};
 }
 
-}  // namespace zmpkit::cli
+}  // namespace
+
+std::string ImportReportJson(const ImportReport& report, const Trial& trial) {
+  nlohmann::json files = nlohmann::json::array();
+  for (const FileReport& f : report.files) {
+    nlohmann::json gaps = nlohmann::json::array();
+    for (const TimeGap& g : f.gaps) gaps.push_back({{"t_before", g.t_before}, {"t_after", g.t_after}, {"line", g.line}});
+    files.push_back({{"path", f.path},
+                     {"format", f.format},
+                     {"lines", f.lines},
+                     {"rows_read", f.rows_read},
+                     {"rows_kept", f.rows_kept},
+                     {"rows_dropped", f.rows_dropped},
+                     {"rows_dropped_total", f.dropped_total()},
+                     {"values_masked", f.values_masked},
+                     {"columns", f.columns},
+                     {"t_first", f.t_first},
+                     {"t_last", f.t_last},
+                     {"rate_hz", f.rate_hz},
+                     {"gaps", gaps},
+                     {"channels", f.channels}});
+  }
+  nlohmann::json resamplings = nlohmann::json::array();
+  for (const Resampling& r : report.resamplings) {
+    resamplings.push_back({{"channel", r.channel}, {"from", r.from}, {"method", r.method}, {"masked", r.masked}});
+  }
+  const TimeBaseChange& tb = report.time_base;
+  const nlohmann::json time_base = {{"method", tb.method},
+                                    {"samples_logged", tb.samples_logged},
+                                    {"samples", tb.samples},
+                                    {"min_step_s", tb.min_step_s},
+                                    {"median_step_s", tb.median_step_s},
+                                    {"max_step_s", tb.max_step_s},
+                                    {"irregular_steps", tb.irregular_steps},
+                                    {"rate_hz", tb.rate_hz},
+                                    {"max_shift_s", tb.max_shift_s},
+                                    {"masked_in_gaps", tb.masked_in_gaps}};
+  nlohmann::json channels = nlohmann::json::array();
+  for (const Channel& c : trial.channels()) {
+    channels.push_back({{"role", ToString(c.key.role)},
+                        {"qualifier", c.key.qualifier},
+                        {"frame", c.frame},
+                        {"source", c.source},
+                        {"components", c.series.component_names()},
+                        {"masked", c.series.masked_count()}});
+  }
+  const nlohmann::json document = {{"trial", report.trial_path},
+                                   {"name", trial.name()},
+                                   {"format", report.format},
+                                   {"samples", trial.size()},
+                                   {"t_first", trial.size() ? trial.time().t.front() : 0.0},
+                                   {"t_last", trial.size() ? trial.time().t.back() : 0.0},
+                                   {"model", trial.model() ? trial.model()->name : ""},
+                                   {"files", files},
+                                   {"resamplings", resamplings},
+                                   {"time_base", time_base},
+                                   {"channels", channels},
+                                   {"unknown", report.unknown},
+                                   {"notes", report.notes},
+                                   {"joints_checked", report.joints_checked},
+                                   {"missing_joints", report.missing_joints},
+                                   {"held_joints", report.held_joints},
+                                   {"unmatched_joints", report.unmatched_joints},
+                                   {"resolved", ResolvedJson(trial)}};
+  return document.dump(2);
+}
+
+}  // namespace zmpkit
