@@ -40,6 +40,11 @@ target_sources(zmpkit_core PRIVATE
   c3d/header.cpp
   c3d/parameters.cpp
   c3d_importer.cpp
+  # Eurobench humanoid trial folders: robot.yaml, gaitEvents.yaml, the base's Euler rates; the mapping
+  eurobench/euler_rates.cpp
+  eurobench/gait_events.cpp
+  eurobench/robot_config.cpp
+  eurobench_importer.cpp
   table_stream.cpp
   text_table.cpp
 )
