@@ -11,7 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-25}
 build=${ZMPKIT_FUZZ_BUILD:-build-fuzz}
-formats=(hrpsys_seqplay hrpsys_datalogger delimited zmpkit_csv openhrp_log grxui_csv c3d)
+formats=(hrpsys_seqplay hrpsys_datalogger delimited zmpkit_csv openhrp_log grxui_csv c3d eurobench)
 # model-file targets (tests/fuzz/fuzz_model.cpp), seeded with tests/fuzz/seeds/model_<format>
 # and that format's hand-written models in tests/data/models/<folder>
 declare -A model_fixtures=([body]=body [lua]=rbdl_lua [mjcf]=mjcf [vrml]=vrml [urdf]=urdf)

@@ -366,7 +366,13 @@ class EurobenchImporter final : public Importer {
     };
     const std::set<std::size_t> base_set(base.begin(), base.end());
     ChannelColumns joint_channel;
+    std::set<std::string> seen;
     for (std::size_t c = 1; c < shape->names.size(); ++c) {
+      if (!seen.insert(shape->names[c]).second) {
+        sink.Error(file.string(), shape->header_line, 0,
+                   fmt::format("column \"{}\" appears twice in the header; each joint is one column", shape->names[c]));
+        return std::nullopt;
+      }
       if (base_set.count(c)) continue;
       joint_channel.columns.push_back(c);
       joint_channel.components.push_back(ModelJointName(&model, shape->names[c], renamed));

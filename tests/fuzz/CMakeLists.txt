@@ -15,7 +15,8 @@ set(zmpkit_fuzzers
   "zmpkit_csv|trial.yaml"
   "openhrp_log|walk.log"
   "grxui_csv|robot.csv"
-  "c3d|trial.c3d")
+  "c3d|trial.c3d"
+  "eurobench|pos.csv")  # a trial folder: the seeds hold its files as "=== name" sections
 set(zmpkit_fuzz_targets "")
 foreach(entry IN LISTS zmpkit_fuzzers)
   string(REPLACE "|" ";" parts "${entry}")
