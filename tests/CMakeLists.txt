@@ -72,6 +72,8 @@ add_dependencies(io_cli_test zmpkit_cli)
 # Eurobench humanoid layout: the real REEM-C trials against tests/io/eurobench_reference.py's numbers
 zmpkit_add_test(eurobench_io_test SOURCES io/eurobench_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_include_directories(eurobench_io_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/io's private headers
+zmpkit_add_test(eurobench_cli_test SOURCES cli/eurobench_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(eurobench_cli_test zmpkit_cli)
 zmpkit_add_test(model_bundle_test SOURCES io/model_bundle_test.cpp)  # export --with-model's copy of a model
 zmpkit_add_test(trial_travel_cli_test SOURCES cli/trial_travel_cli_test.cpp)  # copied and exported trials
 add_dependencies(trial_travel_cli_test zmpkit_cli)

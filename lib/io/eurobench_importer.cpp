@@ -188,7 +188,7 @@ class EurobenchImporter final : public Importer {
       report.notes.push_back("gaitEvents.yaml: not in the trial folder; no planned contact phases");
     }
 
-    AddFeet(*config, *model, report, sink);
+    AddFeet(*config, options.loaded_model != nullptr, *model, report, sink);
     TrialSettings settings = options.settings.value_or(TrialSettings{});
     if (!options.settings && config->gravity) {
       const Eigen::Vector3d& g = *config->gravity;
@@ -473,7 +473,10 @@ class EurobenchImporter final : public Importer {
   }
 
   // The sensor at sole_pos and the sole from its corners, on each foot's link.
-  static void AddFeet(const RobotConfig& config, RobotModel& model, ImportReport& report, DiagnosticSink& sink) {
+  // A manifest's model (`keep_given`) keeps the sensors named ftl/ftr and the soles on the feet it
+  // gives: a manifest's `sensors:` and `soles:` override robot.yaml's.
+  static void AddFeet(const RobotConfig& config, bool keep_given, RobotModel& model, ImportReport& report,
+                      DiagnosticSink& sink) {
     struct Foot {
       const std::string& joint;
       int line;
@@ -497,15 +500,25 @@ class EurobenchImporter final : public Importer {
       }
       const std::string& link_name = model.links[static_cast<std::size_t>(link)].name;
       const RigidTransform X_LF = SoleFrame(config.sole_pos, foot.corners);
-      Sensor sensor;
-      sensor.name = foot.sensor;
-      sensor.type = Sensor::Type::kForceTorque;
-      sensor.link = link;
-      sensor.X_LS = RigidTransform{X_LF.R, config.sole_pos};
-      sensor.side = foot.side;
-      sensor.side_origin = fmt::format("{}:{} foot_{}", config.path.filename().string(), foot.line, foot.side[0]);
-      std::erase_if(model.sensors, [&](const Sensor& s) { return s.name == sensor.name; });
-      model.sensors.push_back(sensor);
+      if (keep_given && model.FindSensor(foot.sensor) != nullptr) {
+        report.notes.push_back(fmt::format("{} foot: sensor {} as the manifest gives it (robot.yaml's sole_pos not used)",
+                                           foot.side, foot.sensor));
+      } else {
+        Sensor sensor;
+        sensor.name = foot.sensor;
+        sensor.type = Sensor::Type::kForceTorque;
+        sensor.link = link;
+        sensor.X_LS = RigidTransform{X_LF.R, config.sole_pos};
+        sensor.side = foot.side;
+        sensor.side_origin = fmt::format("{}:{} foot_{}", config.path.filename().string(), foot.line, foot.side[0]);
+        std::erase_if(model.sensors, [&](const Sensor& s) { return s.name == sensor.name; });
+        model.sensors.push_back(sensor);
+      }
+      if (keep_given && model.FindSoleOnLink(link) != nullptr) {
+        report.notes.push_back(fmt::format("{} foot: sole {} as the manifest gives it (robot.yaml's sole_shape_{} not used)",
+                                           foot.side, model.FindSoleOnLink(link)->name, foot.side[0]));
+        continue;
+      }
       Sole sole;
       sole.name = foot.sole;
       sole.link = link;
@@ -515,7 +528,7 @@ class EurobenchImporter final : public Importer {
       sole.polygon_F = ConvexHull(points);
       sole.origin = fmt::format("{}:{} sole_shape_{}", config.path.filename().string(), foot.corners_line, foot.side[0]);
       sole.side = foot.side;
-      sole.side_origin = sensor.side_origin;
+      sole.side_origin = fmt::format("{}:{} foot_{}", config.path.filename().string(), foot.line, foot.side[0]);
       std::erase_if(model.soles, [&](const Sole& s) { return s.link == link; });
       model.soles.push_back(sole);
       const Eigen::Vector3d z_L = X_LF.R.col(2);

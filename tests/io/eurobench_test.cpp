@@ -269,6 +269,23 @@ TEST(EurobenchImport, SmallTrialAndItsCoP) {
   EXPECT_NEAR(left.cop.exact.p(1, 2), 0.1 + 1.0 / 100.0, 1e-9);
 }
 
+TEST(EurobenchImport, AManifestOverridesTheSensorAndTheModel) {
+  const fs::path dir = SmallTrial(true);
+  const fs::path manifest = dir.parent_path() / "trial.yaml";
+  WriteFile(manifest, "zmpkit_trial: 1\nformat: eurobench\npath: trial\nrobot: trial/small.lua\n"
+                      "sensors:\n  - {name: ftl, link: hip_link, translation: [0, 0, -0.4], side: left}\n");
+  CollectingSink sink;
+  std::optional<ImportedTrial> imported = ImportTrial(manifest, {}, sink);
+  ASSERT_TRUE(imported) << AllText(sink);
+  EXPECT_TRUE(HasNote(imported->report, "sensor ftl as the manifest gives it")) << AllText(sink);
+  const Sensor* ftl = imported->trial.model()->FindSensor("ftl");
+  ASSERT_TRUE(ftl);
+  EXPECT_TRUE(ftl->X_LS.p.isApprox(Eigen::Vector3d(0, 0, -0.4)));
+  const Sensor* ftr = imported->trial.model()->FindSensor("ftr");  // robot.yaml's
+  ASSERT_TRUE(ftr);
+  EXPECT_TRUE(ftr->X_LS.p.isApprox(Eigen::Vector3d(0, 0, -0.5)));
+}
+
 TEST(EurobenchImport, BrokenInputsNameTheFileAndLine) {
   {
     const fs::path dir = SmallTrial();
