@@ -116,7 +116,18 @@ class EurobenchImporter final : public Importer {
   }
   std::vector<std::string_view> extensions() const override { return {}; }
   int Probe(std::span<const std::byte>) const override { return 0; }
-  int ProbePath(const fs::path& path) const override { return IsLayout(TrialFolder(path)) ? 90 : 0; }
+  // The folder, or one of the layout's own files in it (another file there is not the trial).
+  int ProbePath(const fs::path& path) const override {
+    std::error_code ec;
+    if (!fs::is_directory(path, ec)) {
+      const std::string file = path.filename().string();
+      if (file != "pos.csv" && file != "vel.csv" && file != "acc.csv" && file != "trq.csv" && file != "ftl.csv" &&
+          file != "ftr.csv" && file != "gaitEvents.yaml") {
+        return 0;
+      }
+    }
+    return IsLayout(TrialFolder(path)) ? 90 : 0;
+  }
 
   std::optional<ImportedTrial> Read(const fs::path& path, const ImportOptions& options,
                                     DiagnosticSink& sink) const override {

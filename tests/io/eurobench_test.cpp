@@ -260,6 +260,12 @@ TEST(EurobenchImport, SmallTrialAndItsCoP) {
   EXPECT_EQ(imported->report.format, "eurobench");
   EXPECT_TRUE(HasNote(imported->report, "robot: ")) << AllText(sink);
   EXPECT_TRUE(HasNote(imported->report, "in the trial's folder"));
+  // Another table in the folder is read as what it is, not as the trial.
+  WriteFile(dir / "notes.csv", "time;x\n0;1\n0.01;2\n");
+  CollectingSink other_sink;
+  const std::optional<ImportedTrial> other = ImportTrial(dir / "notes.csv", {}, other_sink);
+  ASSERT_TRUE(other) << AllText(other_sink);
+  EXPECT_EQ(other->report.format, "delimited");
   std::optional<ZmpAnalysis> analysis = Analyze(imported->trial, AnalysisOptions{}, sink, dir.string());
   ASSERT_TRUE(analysis) << AllText(sink);
   // Sensor at the floor (base 0.5 up, sole_pos 0.5 down), world axes: CoP = p + (-M_y, M_x) / F_z.
