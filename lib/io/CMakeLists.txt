@@ -6,6 +6,8 @@ find_package(FastFloat REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(zstd REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(lz4 REQUIRED IMPORTED_TARGET liblz4)
+# libhdf5 (libhdf5-dev, its C library only) reads MATLAB v7.3 MAT-files (hdf5/, mat_importer.cpp).
+pkg_check_modules(hdf5 REQUIRED IMPORTED_TARGET hdf5)
 
 target_sources(zmpkit_core PRIVATE
   assemble.cpp
@@ -40,7 +42,13 @@ target_sources(zmpkit_core PRIVATE
   c3d/header.cpp
   c3d/parameters.cpp
   c3d_importer.cpp
+  # MATLAB v7.3 (HDF5): hdf5/ the access layer, MATLAB arrays, the YARP logger layout, the manifest's datasets:
+  hdf5/hdf5_file.cpp
+  hdf5/mat_arrays.cpp
+  hdf5/mat_datasets.cpp
+  hdf5/yarp_logger_layout.cpp
+  mat_importer.cpp
   table_stream.cpp
   text_table.cpp
 )
-target_link_libraries(zmpkit_core PRIVATE yaml-cpp FastFloat::fast_float PkgConfig::zstd PkgConfig::lz4)
+target_link_libraries(zmpkit_core PRIVATE yaml-cpp FastFloat::fast_float PkgConfig::zstd PkgConfig::lz4 PkgConfig::hdf5)

@@ -14,5 +14,6 @@ std::unique_ptr<Importer> MakeHrpsysDataLoggerImporter();
 std::unique_ptr<Importer> MakeOpenHrpLogImporter();
 std::unique_ptr<Importer> MakeGrxuiCsvImporter();
 std::unique_ptr<Importer> MakeC3dImporter();
+std::unique_ptr<Importer> MakeMatImporter();
 
 }  // namespace zmpkit::io

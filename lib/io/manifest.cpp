@@ -336,6 +336,11 @@ std::optional<Manifest> ReadManifest(const std::filesystem::path& path, Diagnost
     manifest.name = root["name"] ? reader.String(root["name"], "name") : path.parent_path().filename().string();
     if (root["format"]) manifest.format = reader.String(root["format"], "format");
     if (root["path"]) manifest.input = folder / reader.String(root["path"], "path");
+    // `datasets:` is read by the matlab_v73 importer (lib/io/hdf5/mat_datasets.cpp); elsewhere it would be ignored.
+    if (root["datasets"] && manifest.format != "matlab_v73") {
+      reader.Error(root["datasets"], fmt::format("'datasets' maps MATLAB datasets and needs 'format: matlab_v73' (this manifest's "
+                                                 "format is {})", manifest.format));
+    }
     if (root["robot"]) {
       const YAML::Node robot = root["robot"];
       reader.Keys(robot, kRobotKeys, "'robot'");

@@ -119,6 +119,8 @@ class ManifestImporter final : public Importer {
         sink.Error(manifest_path.string(), 0, 0, fmt::format("format {} needs 'path': the input it reads", manifest->format));
         return std::nullopt;
       }
+      // The other importer reads its own section of the manifest (matlab_v73's `datasets:`).
+      resolved.manifest = manifest_path;
       std::optional<ImportedTrial> imported = other->Read(manifest->input, resolved, sink);
       if (imported) {
         imported->report.notes.push_back(fmt::format("read through the manifest {}", manifest_path.string()));

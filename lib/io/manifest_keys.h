@@ -11,7 +11,7 @@ namespace zmpkit::io {
 // One list per level of the manifest. A key added to the reader goes into its list here.
 inline constexpr std::string_view kRootKeys[] = {"zmpkit_trial", "name",  "format", "path",  "robot",
                                                  "settings",     "ports", "sensors", "soles", "files",
-                                                 "fixed_joints"};
+                                                 "fixed_joints", "datasets"};
 inline constexpr std::string_view kRobotKeys[] = {"model"};
 inline constexpr std::string_view kSettingsKeys[] = {"gravity",    "zmp_plane_height", "fixed_base",
                                                      "gap_factor", "resample_hz",      "time_jitter_tolerance"};

@@ -83,6 +83,7 @@ void RegisterBuiltinImporters(ImporterRegistry& registry) {
   registry.Add(io::MakeOpenHrpLogImporter());
   registry.Add(io::MakeGrxuiCsvImporter());
   registry.Add(io::MakeC3dImporter());
+  registry.Add(io::MakeMatImporter());
 }
 
 const ImporterRegistry& BuiltinImporters() {
