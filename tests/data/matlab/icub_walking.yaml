@@ -22,6 +22,8 @@ soles:
      polygon: [[-0.0555767, -0.032368], [0.1121, -0.032368], [0.1121, 0.037254], [-0.0555767, 0.037254]]}
   - {name: r_sole, link: r_foot, translation: [0.0035, 0, 0.0145], rpy: [3.14159265359, 0, 0], side: right,
      polygon: [[-0.0555767, -0.037253], [0.1121, -0.037253], [0.1121, 0.032368], [-0.0555767, 0.032368]]}
+# The estimator logs 26 joints; the URDF's wrists (6 of its 32) are not logged: held at 0.
+fixed_joints: {l_wrist_prosup: 0, l_wrist_pitch: 0, l_wrist_yaw: 0, r_wrist_prosup: 0, r_wrist_pitch: 0, r_wrist_yaw: 0}
 datasets:
   time: estimatorJointsTime  # Unix time [s]
   channels:
