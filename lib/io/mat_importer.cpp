@@ -87,7 +87,17 @@ class MatReader {
   bool Read(const std::optional<hdf5::DatasetsSection>& section, const RobotModel* model) {
     model_ = model;
     const bool yarp = hdf5::HasYarpSignals(file_);
-    if (yarp) layout_ = hdf5::FindYarpSignals(file_);
+    if (yarp && section) {
+      // With a manifest the layout only names the joints (description_list): a group it cannot read
+      // as a signal is said, not fatal.
+      try {
+        layout_ = hdf5::FindYarpSignals(file_);
+      } catch (const hdf5::Error& e) {
+        report_.notes.push_back(fmt::format("YARP logger layout not used: {}", e.what()));
+      }
+    } else if (yarp) {
+      layout_ = hdf5::FindYarpSignals(file_);
+    }
     for (const std::string& skipped : layout_.skipped) report_.notes.push_back(fmt::format("YARP logger: {}; skipped", skipped));
     if (section) return ReadSection(*section);
     if (!yarp) {
@@ -375,7 +385,10 @@ class MatImporter final : public Importer {
       streams = reader->TakeStreams(master);
       report = std::move(reader->report());
     } catch (const hdf5::Error& e) {
-      sink.Error(where, 0, 0, e.what());
+      // The message names the file for errors reported elsewhere (at a manifest line); here the
+      // diagnostic's path does.
+      const std::string_view message = e.what();
+      sink.Error(where, 0, 0, std::string(message.starts_with(where + ": ") ? message.substr(where.size() + 2) : message));
       return std::nullopt;
     }
     if (streams.empty()) {

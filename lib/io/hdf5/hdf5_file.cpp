@@ -208,6 +208,7 @@ std::string File::StringAttribute(const std::string& path, const char* name) con
   if (H5Tis_variable_str(type.get()) > 0) {
     Id memory(H5Tcopy(H5T_C_S1));
     H5Tset_size(memory.get(), H5T_VARIABLE);
+    H5Tset_cset(memory.get(), H5Tget_cset(type.get()));  // UTF-8 (h5py) or ASCII, as stored
     char* text = nullptr;
     if (H5Aread(attribute.get(), memory.get(), &text) < 0 || !text) return {};
     std::string value(text);
@@ -219,6 +220,7 @@ std::string File::StringAttribute(const std::string& path, const char* name) con
   std::string value(size, '\0');
   Id memory(H5Tcopy(H5T_C_S1));
   H5Tset_size(memory.get(), size);
+  H5Tset_cset(memory.get(), H5Tget_cset(type.get()));
   if (H5Aread(attribute.get(), memory.get(), value.data()) < 0) return {};
   return TrimRight(value.substr(0, value.find('\0')));
 }
@@ -275,6 +277,7 @@ std::vector<std::string> File::ReadStringsOf(std::int64_t dataset, const std::st
         std::vector<char*> texts(elements, nullptr);
         Id memory(H5Tcopy(H5T_C_S1));
         H5Tset_size(memory.get(), H5T_VARIABLE);
+    H5Tset_cset(memory.get(), H5Tget_cset(type.get()));  // UTF-8 (h5py) or ASCII, as stored
         if (elements > 0 && H5Dread(dataset, memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, texts.data()) < 0) {
           throw Error(fmt::format("{}: the strings cannot be read", where));
         }
@@ -286,6 +289,7 @@ std::vector<std::string> File::ReadStringsOf(std::int64_t dataset, const std::st
         std::string buffer(elements * size, '\0');
         Id memory(H5Tcopy(H5T_C_S1));
         H5Tset_size(memory.get(), size);
+  H5Tset_cset(memory.get(), H5Tget_cset(type.get()));
         if (elements > 0 && H5Dread(dataset, memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()) < 0) {
           throw Error(fmt::format("{}: the strings cannot be read", where));
         }

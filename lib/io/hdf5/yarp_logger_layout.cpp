@@ -44,13 +44,11 @@ void Walk(const File& file, const std::string& group, int depth, YarpLayout& lay
 
 bool Find(const File& file, const std::string& group, int depth) {
   if (depth > 32) return false;
-  bool data = false, timestamps = false;
+  // A group with a `data` dataset: a signal (or one missing its timestamps, which the walk reports).
   const std::vector<Child> children = file.Children(group);
   for (const Child& c : children) {
-    data = data || (c.name == "data" && c.kind == Kind::kDataset);
-    timestamps = timestamps || (c.name == "timestamps" && c.kind == Kind::kDataset);
+    if (group != "/" && c.name == "data" && c.kind == Kind::kDataset) return true;
   }
-  if (data && timestamps) return true;
   const std::string prefix = group == "/" ? "" : group;
   for (const Child& child : children) {
     if (child.kind == Kind::kGroup && !IsBookkeeping(child.name) && Find(file, prefix + "/" + child.name, depth + 1)) return true;

@@ -29,7 +29,7 @@ struct YarpLayout {
 /// skipped), in name order. Throws Error for a group with a numeric `data` and no `timestamps`.
 YarpLayout FindYarpSignals(const File& file, const std::string& root = "/");
 
-/// True when the file holds at least one group with `data` and `timestamps`.
+/// True when a group below the root holds a `data` dataset (a signal, or one missing its timestamps).
 bool HasYarpSignals(const File& file);
 
 }  // namespace zmpkit::io::hdf5
