@@ -50,6 +50,9 @@ run_target() {  # target, then its seed directories
 for format in "${formats[@]}"; do
   run_target "fuzz_$format" "tests/fuzz/seeds/$format" tests/data/io/broken
 done
+# MATLAB v7.3 (HDF5, binary): seeded with the h5py fixtures of tests/data/matlab. libhdf5 parses
+# the container (not instrumented: coverage comes from zmpkit's layer once a file opens).
+run_target fuzz_matlab_v73 tests/fuzz/seeds/matlab_v73 tests/data/matlab
 for format in "${model_formats[@]}"; do
   run_target "fuzz_model_$format" "tests/fuzz/seeds/model_$format" "tests/data/models/${model_fixtures[$format]}"
 done
@@ -61,4 +64,4 @@ if [ ${#failed[@]} -gt 0 ]; then
   echo "fuzz: ${#failed[@]} target(s) failed: ${failed[*]}" >&2
   exit 1
 fi
-echo "fuzz: all $((${#formats[@]} + ${#model_formats[@]} + 2)) targets ran ${seconds}s each without a crash or sanitizer report"
+echo "fuzz: all $((${#formats[@]} + ${#model_formats[@]} + 3)) targets ran ${seconds}s each without a crash or sanitizer report"

@@ -22,6 +22,7 @@ build_packages=(
   libyaml-cpp-dev                               # trial manifests
   libfast-float-dev                             # fast number parsing in the importers
   libzstd-dev liblz4-dev                        # ROS 2 bags: MCAP chunks compressed with zstd or lz4
+  libhdf5-dev                                   # MATLAB v7.3 MAT-files (HDF5; its C library; libmatio-dev would add matio on top of it)
   libcairo2-dev fonts-dejavu-core               # figures: 2-D vector graphics with real fonts (PNG, PDF, SVG)
   libpng-dev                                    # PNGs written fast (zlib level 3, one filter)
   libosmesa6-dev                                # the robot in 3D, rendered offscreen (OSMesa)

@@ -15,7 +15,8 @@ set(zmpkit_fuzzers
   "zmpkit_csv|trial.yaml"
   "openhrp_log|walk.log"
   "grxui_csv|robot.csv"
-  "c3d|trial.c3d")
+  "c3d|trial.c3d"
+  "matlab_v73|trial.mat")
 set(zmpkit_fuzz_targets "")
 foreach(entry IN LISTS zmpkit_fuzzers)
   string(REPLACE "|" ";" parts "${entry}")
