@@ -68,6 +68,8 @@ target_include_directories(c3d_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/io
 # MATLAB v7.3: h5py-written fixtures (YARP logger layout, plain arrays, bad input) and the real iCub walk
 zmpkit_add_test(mat_test SOURCES io/mat_importer_test.cpp io/mat_real_test.cpp)
 target_include_directories(mat_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/io/hdf5's private headers
+zmpkit_add_test(mat_cli_test SOURCES cli/mat_cli_test.cpp)
+add_dependencies(mat_cli_test zmpkit_cli)
 zmpkit_add_test(c3d_cli_test SOURCES cli/c3d_cli_test.cpp)
 add_dependencies(c3d_cli_test zmpkit_cli)
 zmpkit_add_test(io_cli_test SOURCES cli/io_cli_test.cpp)
