@@ -55,7 +55,8 @@ json SettingsJson(const ZmpAnalysis& a) {
   for (const FootAnalysis& foot : a.feet) {
     feet.push_back({{"sensor", foot.geometry.sensor}, {"sole", foot.geometry.sole}, {"left", foot.geometry.left},
                     {"side", foot.geometry.side}, {"side_source", foot.geometry.side_source},
-                    {"mass_below_sensor_kg", foot.geometry.mass_below_sensor_kg}});
+                    {"mass_below_sensor_kg", foot.geometry.mass_below_sensor_kg},
+                    {"moment_source", foot.geometry.moment_source}});
   }
   return {
       {"gravity_mps2", a.gravity},

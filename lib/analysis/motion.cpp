@@ -236,6 +236,7 @@ std::vector<FootGeometry> FindFeet(const Trial& trial, const RobotModel& model) 
     FootGeometry foot;
     foot.sensor = sensor.name;
     foot.sensor_index = static_cast<int>(s);
+    foot.moment_source = trial.Find(Role::kFootMoment, sensor.name)->source;
     // A sole frame without a polygon (a model that names l_sole but draws no sole) is no sole here.
     if (const Sole* sole = model.FindSoleOnLink(sensor.link); sole != nullptr && sole->polygon_F.size() >= 3) {
       foot.sole = sole->name;

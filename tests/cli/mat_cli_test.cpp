@@ -2,6 +2,8 @@
 // without a manifest, the real iCub walk and CoM sinusoid through their manifests with default
 // options (the summary says the feet's CoP is assumed), and a broken file as bad input.
 
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "support/cli_runner.h"
@@ -33,6 +35,13 @@ TEST(MatCli, AnalyzeTheIcubWalkWithDefaultOptions) {
   EXPECT_NE(run.err.find("warning: foot l_sole_fz: 'lfForceZ' logs only the normal force; its CoP is assumed"), std::string::npos)
       << run.err;
   EXPECT_NE(run.err.find("note: time base: 1188 samples"), std::string::npos) << run.err;
+  // metrics.json says it too, foot by foot.
+  std::ifstream metrics(out + "/metrics.json");
+  const std::string json((std::istreambuf_iterator<char>(metrics)), std::istreambuf_iterator<char>());
+  EXPECT_NE(json.find("\"moment_source\": \"walking.mat: lfForceZ (1188x1, samples_in_rows) (normal force only; assumed: zero "
+                      "moment, the CoP at the origin of l_sole_fz)\""),
+            std::string::npos)
+      << json.substr(0, 2000);
 }
 
 TEST(MatCli, AnalyzeTheIcubComSinusoidWithDefaultOptions) {

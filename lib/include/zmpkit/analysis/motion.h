@@ -42,6 +42,9 @@ struct FootGeometry {
   std::string side;       ///< "left" or "right" (FootSide: the manifest, else names, else +y)
   std::string side_source;  ///< how: "manifest trial.yaml:8", "sensor name 'lfsensor'", "+y heuristic ..."
   bool side_guessed{false};  ///< from the +y heuristic: the analysis warns
+  /// Where the foot's moment came from (its channel's source): "... assumed: zero moment ..." for a
+  /// foot that logs only its normal force (matlab_v73's foot_normal_force), so outputs say so.
+  std::string moment_source;
   /// The mass below the sensor (the sensor's link, when its CoM is below the sensor) and its CoM in
   /// the sensor frame, for RemoveForceSensorLinkOffset-style compensation.
   double mass_below_sensor_kg{0.0};
