@@ -33,6 +33,9 @@ endforeach()
 # A fuzz build caps the Lua sandbox at 10 million instructions (instead of 100 million) so that an
 # endless loop costs a fraction of a second under ASan.
 target_compile_definitions(zmpkit_core PRIVATE ZMPKIT_LUA_INSTRUCTION_LIMIT=10000000)
+# ... and refuses HDF5 datasets of more than 2^20 values (instead of 2^26) in the MATLAB v7.3 reader.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/io/hdf5/hdf5_file.cpp TARGET_DIRECTORY zmpkit_core
+                            PROPERTIES COMPILE_DEFINITIONS ZMPKIT_HDF5_MAX_ELEMENTS=1048576)
 set(zmpkit_model_fuzzers
   "body|robot.body"
   "lua|model.lua"

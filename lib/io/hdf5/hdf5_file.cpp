@@ -12,6 +12,14 @@ namespace zmpkit::io::hdf5 {
 
 namespace {
 
+// The fuzz build lowers the limit (tests/fuzz/CMakeLists.txt) so that a declared huge dataset costs
+// megabytes, not the half gigabyte that libFuzzer's memory limit would count with ASan's overhead.
+#ifdef ZMPKIT_HDF5_MAX_ELEMENTS
+constexpr std::uint64_t kElementLimit = ZMPKIT_HDF5_MAX_ELEMENTS;
+#else
+constexpr std::uint64_t kElementLimit = kMaxElements;
+#endif
+
 // libhdf5's serial build keeps global state: one lock for every call into it.
 std::recursive_mutex& Lock() {
   static std::recursive_mutex lock;
@@ -89,7 +97,7 @@ Kind KindOfId(hid_t id) {
   }
 }
 
-// The dataset's dimensions in HDF5 order and its element count, refused beyond kMaxElements.
+// The dataset's dimensions in HDF5 order and its element count, refused beyond kElementLimit.
 std::vector<hsize_t> Extent(hid_t dataset, const std::string& where, std::uint64_t& elements) {
   Id space(H5Dget_space(dataset));
   if (!space.ok()) throw Error(fmt::format("{}: no dataspace", where));
@@ -101,8 +109,8 @@ std::vector<hsize_t> Extent(hid_t dataset, const std::string& where, std::uint64
   }
   elements = H5Sget_simple_extent_type(space.get()) == H5S_NULL ? 0 : 1;
   for (hsize_t d : dims) {
-    if (d != 0 && elements > kMaxElements / d) {
-      throw Error(fmt::format("{}: more than {} values; zmpkit refuses arrays this large", where, kMaxElements));
+    if (d != 0 && elements > kElementLimit / d) {
+      throw Error(fmt::format("{}: more than {} values; zmpkit refuses arrays this large", where, kElementLimit));
     }
     elements *= d;
   }
@@ -285,7 +293,7 @@ std::vector<std::string> File::ReadStringsOf(std::int64_t dataset, const std::st
         H5Dvlen_reclaim(memory.get(), space.get(), H5P_DEFAULT, texts.data());
       } else {
         const std::size_t size = H5Tget_size(type.get());
-        if (size == 0 || size > 65536 || elements * size > kMaxElements) throw Error(fmt::format("{}: strings too long", where));
+        if (size == 0 || size > 65536 || elements * size > kElementLimit) throw Error(fmt::format("{}: strings too long", where));
         std::string buffer(elements * size, '\0');
         Id memory(H5Tcopy(H5T_C_S1));
         H5Tset_size(memory.get(), size);
