@@ -35,7 +35,7 @@ run_target() {  # target, then its seed directories
   local log="$build/$target.log"
   echo "fuzz: $target for ${seconds}s"
   local status=0
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=0${asan_extra:-} UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 LSAN_OPTIONS="${lsan_options:-}" \
     "$build/tests/fuzz/$target" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" \
     "$corpus" "${seeds[@]}" >"$log" 2>&1 || status=$?
@@ -52,7 +52,11 @@ for format in "${formats[@]}"; do
 done
 # MATLAB v7.3 (HDF5, binary): seeded with the h5py fixtures of tests/data/matlab. libhdf5 parses
 # the container (not instrumented: coverage comes from zmpkit's layer once a file opens).
-run_target fuzz_matlab_v73 tests/fuzz/seeds/matlab_v73 tests/data/matlab
+# libhdf5's own leaks on damaged files are suppressed (tests/lsan.supp says why); zmpkit's are not.
+# libhdf5's metadata cache mallocs sizes read from a damaged header (16 EiB, found at once): with
+# allocator_may_return_null malloc returns NULL there, as glibc's does in a release build, and libhdf5
+# fails the open cleanly; without it ASan aborts on the request itself.
+asan_extra=":allocator_may_return_null=1" lsan_options="suppressions=$PWD/tests/lsan.supp:print_suppressions=0" run_target fuzz_matlab_v73 tests/fuzz/seeds/matlab_v73 tests/data/matlab
 for format in "${model_formats[@]}"; do
   run_target "fuzz_model_$format" "tests/fuzz/seeds/model_$format" "tests/data/models/${model_fixtures[$format]}"
 done
