@@ -229,6 +229,10 @@ TEST(MatBadInput, TruncatedCorruptAndOtherFilesAreErrorsNotCrashes) {
     EXPECT_FALSE(Import(path, sink)) << length;
     EXPECT_GE(sink.error_count(), 1u) << length;
   }
+  // Flipped metadata can make libhdf5 itself malloc absurd sizes (its metadata cache trusts them):
+  // glibc returns NULL and libhdf5 fails cleanly, but ASan aborts on the request (fuzz_matlab_v73 runs
+  // with allocator_may_return_null). So only the release build flips bytes.
+#ifndef __SANITIZE_ADDRESS__
   for (std::size_t at = 700; at < bytes.size(); at += 997) {
     std::string damaged = bytes;
     for (std::size_t i = at; i < std::min(at + 64, damaged.size()); ++i) damaged[i] = static_cast<char>(damaged[i] ^ 0x5A);
@@ -237,6 +241,7 @@ TEST(MatBadInput, TruncatedCorruptAndOtherFilesAreErrorsNotCrashes) {
     // Either an error, or a trial (the flipped bytes hit only values): never a crash.
     EXPECT_TRUE(imported || sink.error_count() >= 1u) << at;
   }
+#endif
   // A MATLAB v5 file: what to do about it.
   CollectingSink v5;
   EXPECT_FALSE(Import(dir.Write("old.mat", std::string("MATLAB 5.0 MAT-file, Platform: GLNXA64") + std::string(200, '\0')), v5));
