@@ -213,16 +213,7 @@ std::string File::StringAttribute(const std::string& path, const char* name) con
   if (!type.ok() || H5Tget_class(type.get()) != H5T_STRING) return {};
   Id space(H5Aget_space(attribute.get()));
   if (!space.ok() || H5Sget_simple_extent_npoints(space.get()) != 1) return {};
-  if (H5Tis_variable_str(type.get()) > 0) {
-    Id memory(H5Tcopy(H5T_C_S1));
-    H5Tset_size(memory.get(), H5T_VARIABLE);
-    H5Tset_cset(memory.get(), H5Tget_cset(type.get()));  // UTF-8 (h5py) or ASCII, as stored
-    char* text = nullptr;
-    if (H5Aread(attribute.get(), memory.get(), &text) < 0 || !text) return {};
-    std::string value(text);
-    H5free_memory(text);
-    return value;
-  }
+  if (H5Tis_variable_str(type.get()) > 0) return {};  // the global heap: not read (see ReadStringsOf)
   const std::size_t size = H5Tget_size(type.get());
   if (size == 0 || size > 4096) return {};
   std::string value(size, '\0');
@@ -281,16 +272,12 @@ std::vector<std::string> File::ReadStringsOf(std::int64_t dataset, const std::st
   switch (H5Tget_class(type.get())) {
     case H5T_STRING: {
       Id space(H5Dget_space(dataset));
+      // Variable-length strings live in the global heap, where libhdf5 1.10 can loop without end
+      // on a damaged file (fuzz_matlab_v73 found it in H5HG_read): not read. MATLAB writes char
+      // arrays and cells; h5py writes fixed-length strings for numpy bytes arrays.
       if (H5Tis_variable_str(type.get()) > 0) {
-        std::vector<char*> texts(elements, nullptr);
-        Id memory(H5Tcopy(H5T_C_S1));
-        H5Tset_size(memory.get(), H5T_VARIABLE);
-    H5Tset_cset(memory.get(), H5Tget_cset(type.get()));  // UTF-8 (h5py) or ASCII, as stored
-        if (elements > 0 && H5Dread(dataset, memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, texts.data()) < 0) {
-          throw Error(fmt::format("{}: the strings cannot be read", where));
-        }
-        for (char* text : texts) strings.emplace_back(text ? text : "");
-        H5Dvlen_reclaim(memory.get(), space.get(), H5P_DEFAULT, texts.data());
+        throw Error(fmt::format("{}: variable-length strings, which zmpkit does not read; store the names as a MATLAB cell "
+                                "of char arrays or as fixed-length strings", where));
       } else {
         const std::size_t size = H5Tget_size(type.get());
         if (size == 0 || size > 65536 || elements * size > kElementLimit) throw Error(fmt::format("{}: strings too long", where));

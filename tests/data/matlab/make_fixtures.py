@@ -58,14 +58,14 @@ def struct(group, name):
 
 
 def signal(f, group, name, t, values, names=None, strings=False):
-    """A YARP logger signal: data k x 1 x N, timestamps 1 x N, elements_names a cell (or HDF5 strings)."""
+    """A YARP logger signal: data k x 1 x N, timestamps 1 x N, elements_names a cell (or fixed-length HDF5 strings)."""
     s = struct(group, name)
     v = np.asarray(values, dtype=np.float64)  # k x N
     double(s, "data", v.reshape(v.shape[0], 1, v.shape[1]))
     double(s, "timestamps", np.asarray(t).reshape(1, -1))
     if names is not None:
         if strings:
-            s.create_dataset("elements_names", data=np.array(names, dtype=h5py.string_dtype()))
+            s.create_dataset("elements_names", data=np.array([n.encode() for n in names], dtype="S8"))  # fixed-length
         else:
             cell(f, s, "elements_names", names)
     return s
