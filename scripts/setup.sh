@@ -23,6 +23,7 @@ build_packages=(
   libyaml-cpp-dev                               # trial manifests
   libfast-float-dev                             # fast number parsing in the importers
   libzstd-dev liblz4-dev                        # ROS 2 bags: MCAP chunks compressed with zstd or lz4
+  libhdf5-dev                                   # MATLAB v7.3 MAT-files (HDF5; its C library; libmatio-dev would add matio on top of it)
 )
 
 # The second command: the parts built only when their packages are installed, then the tools the

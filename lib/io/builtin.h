@@ -15,5 +15,6 @@ std::unique_ptr<Importer> MakeOpenHrpLogImporter();
 std::unique_ptr<Importer> MakeGrxuiCsvImporter();
 std::unique_ptr<Importer> MakeC3dImporter();
 std::unique_ptr<Importer> MakeEurobenchImporter();
+std::unique_ptr<Importer> MakeMatImporter();
 
 }  // namespace zmpkit::io

@@ -184,19 +184,25 @@ std::optional<fs::path> BundleModel(const RobotModel& model, const fs::path& dir
     }
   }
   const fs::path copied = bundle / files.front().lexically_relative(common);
-  // The copy must be the same model: a reference the scan above missed would load differently.
+  // The copy must load as the same model as its original file: a reference the scan above missed
+  // would load differently. File against file: the trial's model may hold more than its file
+  // (soles and sensors a trial's manifest or robot.yaml added), which the exported manifest carries.
   CollectingSink check;
   const std::optional<RobotModel> reloaded = LoadRobotModel(copied, ModelLoadOptions{}, check);
+  CollectingSink original_check;
+  const std::optional<RobotModel> original_file = LoadRobotModel(model.source_path, ModelLoadOptions{}, original_check);
+  const RobotModel& original = original_file ? *original_file : model;
   std::string difference;
   if (!reloaded) {
     difference = "it does not load";
-  } else if (reloaded->links.size() != model.links.size() || std::abs(reloaded->TotalMass() - model.TotalMass()) > 1e-9) {
+  } else if (reloaded->links.size() != original.links.size() ||
+             std::abs(reloaded->TotalMass() - original.TotalMass()) > 1e-9) {
     difference = fmt::format("it has {} links and {} kg, the original {} links and {} kg", reloaded->links.size(),
-                             reloaded->TotalMass(), model.links.size(), model.TotalMass());
-  } else if (reloaded->soles.size() != model.soles.size()) {
-    difference = fmt::format("it has {} soles, the original {}", reloaded->soles.size(), model.soles.size());
-  } else if (MeshFilesFound(*reloaded) != MeshFilesFound(model)) {
-    difference = fmt::format("it finds {} mesh files, the original {}", MeshFilesFound(*reloaded), MeshFilesFound(model));
+                             reloaded->TotalMass(), original.links.size(), original.TotalMass());
+  } else if (reloaded->soles.size() != original.soles.size()) {
+    difference = fmt::format("it has {} soles, the original {}", reloaded->soles.size(), original.soles.size());
+  } else if (MeshFilesFound(*reloaded) != MeshFilesFound(original)) {
+    difference = fmt::format("it finds {} mesh files, the original {}", MeshFilesFound(*reloaded), MeshFilesFound(original));
   }
   if (!difference.empty()) {
     for (const Diagnostic& d : check.diagnostics()) {

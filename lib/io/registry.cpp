@@ -84,6 +84,7 @@ void RegisterBuiltinImporters(ImporterRegistry& registry) {
   registry.Add(io::MakeGrxuiCsvImporter());
   registry.Add(io::MakeC3dImporter());
   registry.Add(io::MakeEurobenchImporter());
+  registry.Add(io::MakeMatImporter());
 }
 
 const ImporterRegistry& BuiltinImporters() {

@@ -16,7 +16,8 @@ set(zmpkit_fuzzers
   "openhrp_log|walk.log"
   "grxui_csv|robot.csv"
   "c3d|trial.c3d"
-  "eurobench|pos.csv")  # a trial folder: the seeds hold its files as "=== name" sections
+  "eurobench|pos.csv"  # a trial folder: the seeds hold its files as "=== name" sections
+  "matlab_v73|trial.mat")
 set(zmpkit_fuzz_targets "")
 foreach(entry IN LISTS zmpkit_fuzzers)
   string(REPLACE "|" ";" parts "${entry}")
@@ -33,6 +34,9 @@ endforeach()
 # A fuzz build caps the Lua sandbox at 10 million instructions (instead of 100 million) so that an
 # endless loop costs a fraction of a second under ASan.
 target_compile_definitions(zmpkit_core PRIVATE ZMPKIT_LUA_INSTRUCTION_LIMIT=10000000)
+# ... and refuses HDF5 datasets of more than 2^20 values (instead of 2^26) in the MATLAB v7.3 reader.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/io/hdf5/hdf5_file.cpp TARGET_DIRECTORY zmpkit_core
+                            PROPERTIES COMPILE_DEFINITIONS ZMPKIT_HDF5_MAX_ELEMENTS=1048576)
 set(zmpkit_model_fuzzers
   "body|robot.body"
   "lua|model.lua"
