@@ -26,10 +26,15 @@ std::recursive_mutex& Lock() {
   return lock;
 }
 
-// libhdf5 prints its error stack to stderr by default; lib/ never prints. Turned off once.
+// libhdf5 prints its error stack to stderr by default; lib/ never prints. Turned off once. Its free
+// lists keep every block it ever freed for reuse, without bound by default: a long-running process
+// (a batch report, a fuzzer) reading many files would keep the largest of them all. Capped at 1 MiB
+// each (1/4 MiB per list), and emptied when a file closes.
 void SilenceErrorStack() {
   static const bool silenced = [] {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    constexpr int kGlobal = 1 << 20, kPerList = 1 << 18;
+    H5set_free_list_limits(kGlobal, kPerList, kGlobal, kPerList, kGlobal, kPerList);
     return true;
   }();
   (void)silenced;
@@ -171,6 +176,7 @@ File::File(const std::filesystem::path& path) : name_(path.string()) {
 File::~File() {
   std::lock_guard<std::recursive_mutex> guard(Lock());
   if (file_ >= 0) H5Fclose(file_);
+  H5garbage_collect();
 }
 
 std::vector<Child> File::Children(const std::string& group) const {
