@@ -163,3 +163,7 @@ zmpkit_add_test(bag_test SOURCES io/bag/mcap_conformance_test.cpp io/bag/mcap_ro
 target_include_directories(bag_test PRIVATE ${PROJECT_SOURCE_DIR}/lib)  # lib/io/bag's private headers
 zmpkit_add_test(bag_info_cli_test SOURCES cli/bag_info_cli_test.cpp LIBS nlohmann_json::nlohmann_json)  # zmpkit info BAG
 add_dependencies(bag_info_cli_test zmpkit_cli)
+
+# analysis: the cut-off chosen from the data (Winter's residual analysis, --lowpass-hz auto) and logged
+# derivatives used in place of differentiated ones (--derivatives)
+zmpkit_add_test(derivatives_test SOURCES analysis/residual_analysis_test.cpp)

@@ -7,6 +7,7 @@ target_sources(zmpkit_core PRIVATE
   savitzky_golay.cpp
   filters.cpp
   differentiation.cpp
+  residual_analysis.cpp  # Winter's residual analysis: --lowpass-hz auto
   contact.cpp
   phases.cpp
   polygon.cpp
