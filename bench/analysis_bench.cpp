@@ -87,13 +87,13 @@ std::optional<zmpkit::Trial> BenchTrial(benchmark::State& state, const std::file
   return trial;
 }
 
-void BenchAnalyze(benchmark::State& state, const std::filesystem::path& path) {
+void BenchAnalyzeWith(benchmark::State& state, const std::filesystem::path& path, const zmpkit::AnalysisOptions& options) {
   const std::optional<zmpkit::Trial> trial = BenchTrial(state, path);
   if (!trial) return;
   std::size_t flags = 0;
   for (auto _ : state) {
     zmpkit::CollectingSink analysis_sink;
-    std::optional<zmpkit::ZmpAnalysis> analysis = zmpkit::Analyze(*trial, zmpkit::AnalysisOptions{}, analysis_sink, "bench");
+    std::optional<zmpkit::ZmpAnalysis> analysis = zmpkit::Analyze(*trial, options, analysis_sink, "bench");
     if (!analysis) {
       state.SkipWithError("the analysis failed");
       return;
@@ -106,6 +106,18 @@ void BenchAnalyze(benchmark::State& state, const std::filesystem::path& path) {
   state.counters["flags"] = static_cast<double>(flags);
   state.counters["samples/s"] =
       benchmark::Counter(static_cast<double>(state.iterations() * trial->size()), benchmark::Counter::kIsRate);
+}
+
+void BenchAnalyze(benchmark::State& state, const std::filesystem::path& path) {
+  BenchAnalyzeWith(state, path, zmpkit::AnalysisOptions{});
+}
+
+// --lowpass-hz auto: the cut-offs by residual analysis (joints, base position, base angles) before the analysis.
+void BenchAnalyzeLowpassAuto(benchmark::State& state, const std::filesystem::path& path) {
+  zmpkit::AnalysisOptions options;
+  options.derivatives.lowpass_auto = options.derivatives.base_lowpass_auto = true;
+  options.derivatives.lowpass_scales_with_rate = false;
+  BenchAnalyzeWith(state, path, options);
 }
 
 // The first stage of the analysis alone (the joints' and base's rates, the kinematics over the log,
@@ -136,6 +148,12 @@ BENCHMARK_CAPTURE(BenchTrialMotion, SampleRobot29Dof_60s_1kHz,
     ->MinTime(2.0);
 
 BENCHMARK_CAPTURE(BenchAnalyze, SampleRobot29Dof_60s_1kHz,
+                  std::filesystem::path(ZMPKIT_SHARED_DATA_DIR) / "openhrp3-samplerobot/sample1.wrl")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+
+BENCHMARK_CAPTURE(BenchAnalyzeLowpassAuto, SampleRobot29Dof_60s_1kHz,
                   std::filesystem::path(ZMPKIT_SHARED_DATA_DIR) / "openhrp3-samplerobot/sample1.wrl")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()

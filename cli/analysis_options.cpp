@@ -15,12 +15,33 @@ namespace zmpkit::cli {
 
 void AddMissingJointsOption(CLI::App* command, std::string& policy);  // info.cpp
 
+namespace {
+
+// A cut-off given on the command line: a positive number of hertz (auto is read before).
+double CutoffValue(const char* option, const std::string& value) {
+  std::size_t used = 0;
+  double hz = 0.0;
+  try {
+    hz = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != value.size() || !(hz > 0.0) || !std::isfinite(hz)) {
+    throw CLI::ValidationError(option, "'" + value + "' is neither 'auto' nor a positive cut-off in Hz");
+  }
+  return hz;
+}
+
+}  // namespace
+
 AnalysisOptions AnalysisCommandLine::Resolved() const {
   AnalysisSwitches switches;
   switches.no_lowpass = no_lowpass;
   switches.lowpass_given = lowpass_given;
   switches.base_lowpass_hz = base_lowpass_hz;
   switches.no_base_lowpass = no_base_lowpass;
+  switches.lowpass_auto = lowpass_auto;
+  switches.base_lowpass_auto = base_lowpass_auto;
   switches.no_savitzky_golay = no_savitzky_golay;
   switches.no_mass_compensation = no_mass_compensation;
   switches.wrench_lowpass_hz = wrench_lowpass_hz;
@@ -34,18 +55,47 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisCommandLine& c) {
   cmd->add_option("--model", c.model, "A robot model, overriding the trial's");
   AddMissingJointsOption(cmd, c.missing_joints);
   AddTimeBaseOptions(cmd, c.time_base);
-  cmd->add_option("--lowpass-hz", o.derivatives.lowpass.cutoff_hz,
-                  "Motion smoothing: Butterworth cut-off [Hz] (default: 25 Hz, at most half of Nyquist)")
-      ->capture_default_str()
-      ->each([&c](const std::string&) { c.lowpass_given = true; });
-  cmd->add_option("--base-lowpass-hz", c.base_lowpass_hz,
-                  "The base pose's own smoothing: Butterworth cut-off [Hz] (default: the motion's)");
+  cmd->add_option_function<std::string>(
+         "--lowpass-hz",
+         [&c, &o](const std::string& value) {
+           if (value == "auto") {
+             c.lowpass_auto = true;
+             return;
+           }
+           o.derivatives.lowpass.cutoff_hz = CutoffValue("--lowpass-hz", value);
+           c.lowpass_given = true;
+         },
+         "Motion smoothing: Butterworth cut-off [Hz] or auto (Winter's residual analysis of the joint angles) "
+         "(default: 25 Hz, at most half of Nyquist)")
+      ->default_str("25");
+  cmd->add_option_function<std::string>(
+         "--base-lowpass-hz",
+         [&c](const std::string& value) {
+           if (value == "auto") {
+             c.base_lowpass_auto = true;
+             return;
+           }
+           c.base_lowpass_hz = CutoffValue("--base-lowpass-hz", value);
+         },
+         "The base pose's own smoothing: Butterworth cut-off [Hz] or auto (residual analysis of the base pose) "
+         "(default: the motion's; auto when --lowpass-hz is)");
   cmd->add_flag("--no-base-lowpass", c.no_base_lowpass, "No smoothing of the base pose before its rates");
   cmd->add_option("--lowpass-order", o.derivatives.lowpass.order, "Motion smoothing: Butterworth order (run twice)")
       ->capture_default_str();
   cmd->add_flag("--no-lowpass", c.no_lowpass, "No motion smoothing before differentiation");
   cmd->add_option("--sg-window", o.derivatives.savitzky_golay.window_s, "Savitzky-Golay window [s]")->capture_default_str();
   cmd->add_option("--sg-order", o.derivatives.savitzky_golay.order, "Savitzky-Golay polynomial order")->capture_default_str();
+  cmd->add_option_function<std::string>(
+         "--derivatives",
+         [&o](const std::string& value) {
+           if (value == "auto") o.derivatives.source = DerivativeSource::kAuto;
+           else if (value == "logged") o.derivatives.source = DerivativeSource::kLogged;
+           else if (value == "differentiate") o.derivatives.source = DerivativeSource::kDifferentiate;
+           else throw CLI::ValidationError("--derivatives", "'" + value + "' is none of auto, logged, differentiate");
+         },
+         "Velocities: auto (the logged joint, base and base-IMU rates where the trial has them), logged (the same, "
+         "warning for each it lacks) or differentiate (the positions, whatever is logged)")
+      ->default_str("auto");
   cmd->add_flag("--no-savitzky-golay", c.no_savitzky_golay, "Central finite differences instead of Savitzky-Golay");
   cmd->add_option("--wrench-lowpass-hz", c.wrench_lowpass_hz, "Smooth the foot wrenches too, at this cut-off [Hz]");
   cmd->add_option("--contact-on", o.contact.on_threshold_N, "Contact: F_z to make contact [N]")->capture_default_str();

@@ -21,6 +21,7 @@ struct AnalysisCommandLine {
   bool lowpass_given{false};
   double base_lowpass_hz{0.0};
   bool no_base_lowpass{false};
+  bool lowpass_auto{false}, base_lowpass_auto{false};  ///< --lowpass-hz auto, --base-lowpass-hz auto
   TimeBaseCommandLine time_base;
   AnalysisOptions options;
 

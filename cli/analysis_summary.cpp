@@ -85,6 +85,17 @@ std::string ChecksLine(const ZmpAnalysis& a) {
   return failed;
 }
 
+// The cut-offs --lowpass-hz auto chose: "joints 11.2 Hz, base 6.3 Hz (residual analysis)".
+std::string SmoothingLine(const ZmpAnalysis& a) {
+  std::string text;
+  for (const CutoffChoice& c : a.cutoff_choices) {
+    if (!text.empty()) text += ", ";
+    text += c.result.found ? fmt::format("{} {:.3g} Hz", c.group, c.result.cutoff_hz)
+                           : fmt::format("{} none found ({:g} Hz used)", c.group, c.used_hz);
+  }
+  return text + " (residual analysis)";
+}
+
 }  // namespace
 
 std::string SummaryBlock(const ZmpAnalysis& a) {
@@ -95,6 +106,8 @@ std::string SummaryBlock(const ZmpAnalysis& a) {
   text += Line("outside support polygon", SupportLine(a));
   text += Line("masked", MaskedLine(a));
   text += Line("checks failed", ChecksLine(a));
+  // Only when asked for (--lowpass-hz auto): the block of other runs stays as it was.
+  if (!a.cutoff_choices.empty()) text += Line("auto cut-offs", SmoothingLine(a));
   return text;
 }
 

@@ -7,6 +7,8 @@ target_sources(zmpkit_core PRIVATE
   savitzky_golay.cpp
   filters.cpp
   differentiation.cpp
+  auto_cutoffs.cpp  # the groups --lowpass-hz auto chooses a cut-off for
+  logged_rates.cpp  # logged velocities in place of differentiated ones (--derivatives)
   residual_analysis.cpp  # Winter's residual analysis: --lowpass-hz auto
   contact.cpp
   phases.cpp

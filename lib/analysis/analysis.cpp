@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/auto_cutoffs.h"
 #include "analysis/comparisons.h"
 #include "analysis/support.h"
 #include "zmpkit/analysis/wrench_frame.h"
@@ -214,6 +215,20 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
   a.options = options;
   // The settings as they apply at this rate (a default cut-off held under Nyquist), said in notes.
   a.options.derivatives = ScaledToRate(options.derivatives, *dt, &a.setting_notes);
+  // --lowpass-hz auto: the cut-offs from the data (Winter's residual analysis), each said in a note.
+  a.cutoff_choices = ChooseCutoffs(trial, *dt, a.options.derivatives);
+  for (const CutoffChoice& c : a.cutoff_choices) {
+    const ResidualAnalysis& r = c.result;
+    a.setting_notes.push_back(
+        r.found ? fmt::format("residual analysis ({}, {} signals): cut-off {:.3g} Hz where the residual meets the "
+                              "noise RMS {:.3g} of the {:g}-{:g} Hz tail's line{}",
+                              c.group, r.signals, r.cutoff_hz, r.noise_rms, r.tail_low_hz, r.tail_high_hz,
+                              c.used_hz != r.cutoff_hz ? fmt::format("; the base's filter uses {:.3g} Hz, the higher of "
+                                                                     "its position's and angles'", c.used_hz)
+                                                       : std::string())
+                : fmt::format("residual analysis ({}, {} signals) found no cut-off: {}; {:g} Hz used", c.group,
+                              r.signals, r.problem, c.used_hz));
+  }
   a.t = trial.time().t;
   a.dt = *dt;
   a.gravity = trial.settings().gravity;
@@ -231,9 +246,27 @@ std::optional<ZmpAnalysis> Analyze(const Trial& trial, const AnalysisOptions& op
     base_differentiator.emplace(base_options, a.dt);
   }
   std::optional<TrialMotion> motion = ComputeTrialMotion(
-      trial, differentiator, sink, path, base_differentiator ? &*base_differentiator : nullptr);
+      trial, differentiator, sink, path, base_differentiator ? &*base_differentiator : nullptr,
+      a.options.derivatives.source);
   if (!motion) return std::nullopt;
   a.motion = std::move(*motion);
+  // Which velocities were logged and which differentiated, and how the logged ones compare.
+  for (const std::string& note : a.motion.derivative_notes) sink.Note(path, 0, 0, note);
+  for (const DerivativeChoice& c : a.motion.derivative_choices) {
+    if (!c.logged) continue;
+    sink.Note(path, 0, 0,
+              fmt::format("{}: {} (--derivatives {}); against the differentiated ones: RMS difference {:.3g} (their "
+                          "RMS {:.3g}), lag {}",
+                          c.quantity, c.source, ToString(a.options.derivatives.source), c.rms_difference,
+                          c.rms_differentiated,
+                          std::isfinite(c.lag_s) ? fmt::format("{:.4g} s ({:.1f} samples)", c.lag_s, c.lag_s / a.dt)
+                                                 : std::string("not found")));
+    if (c.masked_samples > 0) {
+      sink.Warning(path, 0, 0, fmt::format("{}: {} samples have a masked logged value: what needs them (the momenta, "
+                                           "the CoM's velocity) is NaN there, not differentiated instead",
+                                           c.quantity, c.masked_samples));
+    }
+  }
   if (a.motion.invalid_samples > 0) {
     sink.Warning(path, 0, 0, fmt::format("{} of {} samples have a masked joint or base value: the motion and the "
                                          "reference ZMP are NaN there", a.motion.invalid_samples, n));

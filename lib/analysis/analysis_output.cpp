@@ -31,6 +31,43 @@ json FilterJson(const ButterworthOptions& b) {
           {"order", b.order}, {"cutoff_hz", b.cutoff_hz}};
 }
 
+// The cut-offs --lowpass-hz auto chose, per group (null where it found none: `problem` says why).
+json CutoffChoicesJson(const ZmpAnalysis& a) {
+  json choices = json::array();
+  for (const CutoffChoice& c : a.cutoff_choices) {
+    const ResidualAnalysis& r = c.result;
+    choices.push_back({{"group", c.group},
+                       {"method", "Winter's residual analysis"},
+                       {"signals", r.signals},
+                       {"found", r.found},
+                       {"cutoff_hz", r.found ? json(r.cutoff_hz) : json(nullptr)},
+                       {"noise_rms", r.found ? json(r.noise_rms) : json(nullptr)},
+                       {"tail_hz", {r.tail_low_hz, r.tail_high_hz}},
+                       {"used_hz", c.used_hz},
+                       {"problem", r.problem}});
+  }
+  return choices;
+}
+
+// Where each velocity came from (--derivatives) and how the logged ones compare.
+json DerivativesJson(const ZmpAnalysis& a) {
+  json quantities = json::array();
+  for (const DerivativeChoice& c : a.motion.derivative_choices) {
+    quantities.push_back({{"quantity", c.quantity},
+                          {"source", c.source},
+                          {"logged", c.logged},
+                          {"masked_samples", c.masked_samples},
+                          {"rms_difference", Number(c.rms_difference)},
+                          {"rms_differentiated", Number(c.rms_differentiated)},
+                          {"lag_s", Number(c.lag_s)}});
+  }
+  return {{"mode", ToString(a.options.derivatives.source)},
+          {"com_acceleration", a.motion.com_velocity_logged ? "derivative of the CoM velocity from the logged rates"
+                                                            : "second derivative of the CoM position"},
+          {"quantities", quantities},
+          {"notes", a.motion.derivative_notes}};
+}
+
 // What shaped the capture point, the XCoM and the CMP (docs/analysis.md, "Balance").
 json BalanceSettingsJson(const ZmpAnalysis& a) {
   const BalanceSeries& b = a.balance;
@@ -74,6 +111,8 @@ json SettingsJson(const ZmpAnalysis& a) {
       {"wrench_lowpass", FilterJson(o.wrench_lowpass)},
       {"base_lowpass", o.derivatives.base_lowpass ? FilterJson(*o.derivatives.base_lowpass) : json("as motion_lowpass")},
       {"rate_notes", a.setting_notes},
+      {"lowpass_auto", CutoffChoicesJson(a)},
+      {"derivatives", DerivativesJson(a)},
       {"contact",
        {{"method", "Schmitt trigger on the vertical force in world"},
         {"on_threshold_N", o.contact.on_threshold_N},

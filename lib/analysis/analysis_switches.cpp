@@ -5,7 +5,11 @@ namespace zmpkit {
 AnalysisOptions ResolveAnalysisOptions(AnalysisOptions resolved, const AnalysisSwitches& s) {
   resolved.derivatives.lowpass.enabled = !s.no_lowpass;
   // A cut-off given by the user is taken as given; the default scales with the rate.
-  resolved.derivatives.lowpass_scales_with_rate = !s.lowpass_given;
+  resolved.derivatives.lowpass_scales_with_rate = !s.lowpass_given && !s.lowpass_auto;
+  resolved.derivatives.lowpass_auto = s.lowpass_auto && !s.no_lowpass;
+  // The base follows the motion's auto unless it has a cut-off of its own (or none).
+  resolved.derivatives.base_lowpass_auto =
+      s.base_lowpass_auto || (resolved.derivatives.lowpass_auto && !(s.base_lowpass_hz > 0.0) && !s.no_base_lowpass);
   if (s.base_lowpass_hz > 0.0) {
     resolved.derivatives.base_lowpass = ButterworthOptions{true, s.base_lowpass_hz, resolved.derivatives.lowpass.order};
   } else if (s.no_base_lowpass) {

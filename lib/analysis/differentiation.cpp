@@ -9,6 +9,15 @@
 
 namespace zmpkit {
 
+std::string_view ToString(DerivativeSource source) {
+  switch (source) {
+    case DerivativeSource::kLogged: return "logged";
+    case DerivativeSource::kDifferentiate: return "differentiate";
+    case DerivativeSource::kAuto: break;
+  }
+  return "auto";
+}
+
 DerivativeOptions ScaledToRate(const DerivativeOptions& options, double dt, std::vector<std::string>* notes) {
   DerivativeOptions scaled = options;
   if (!(dt > 0.0) || !std::isfinite(dt)) return scaled;

@@ -317,6 +317,15 @@ ZMPKIT_VECTOR_CLONES void Pass(const Model& model, double* work, LaneRows q, Lan
   AddCross(com_from_base, linear, shift);
   for (int k = 0; k < 3; ++k) orbital[k] -= shift[k];
   StoreRows(out, KinematicsLanes::orbital_row(0), orbital, 3);
+  Double4 com_velocity[3];
+  for (int k = 0; k < 3; ++k) {
+    if (model.total_mass > 0) {
+      com_velocity[k] = linear[k] / model.total_mass;
+    } else {
+      Broadcast(com_velocity[k], kNaN);
+    }
+  }
+  StoreRows(out, KinematicsLanes::com_velocity_row(), com_velocity, 3);
 
   // The spin, from each set of rates.
   for (int set = 0; set < 2; ++set) {

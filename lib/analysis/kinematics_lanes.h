@@ -90,8 +90,11 @@ class KinematicsLanes {
   static constexpr std::size_t com_row() { return 0; }  ///< x, y, z of the whole-body CoM
   static constexpr std::size_t spin_row(int set) { return 3 + 3 * static_cast<std::size_t>(set); }
   static constexpr std::size_t orbital_row(int set) { return 9 + 3 * static_cast<std::size_t>(set); }
+  /// The whole-body CoM's velocity Σ m v_com / M from the smoothed rates (x, y, z): the CoM's
+  /// velocity from logged rates (--derivatives) rather than from differentiating its position.
+  static constexpr std::size_t com_velocity_row() { return 15; }
   /// Foot f's sensor position (3 rows) and rotation (9, row-major R00 R01 .. R22).
-  static constexpr std::size_t foot_row(std::size_t f) { return 15 + 12 * f; }
+  static constexpr std::size_t foot_row(std::size_t f) { return 18 + 12 * f; }
   std::size_t output_rows() const { return foot_row(model_.feet.size()); }
 
   /// The base pose and velocities of four samples, inputs to Compute: rows 0-8 R_WB row-major,

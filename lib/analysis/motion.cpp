@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "analysis/kinematics_lanes.h"
+#include "analysis/logged_rates.h"
 #include "analysis/sincos.h"
 #include "analysis/vector_clones.h"
 #include "zmpkit/core/assert.h"
@@ -28,7 +29,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // rates, and ω from the raw ones. Straight-line arithmetic per sample, on rows a sample per column.
 template <typename Rows>
 void BaseRows(const Rows& sin_rpy, const Rows& cos_rpy, const Rows& p, const Rows& rpy_dot, const Rows& rpy_dot_raw,
-              const Rows& p_dot, Eigen::Index count, Rows& base) {
+              const Rows& p_dot, const Rows* omega_W, Eigen::Index count, Rows& base) {
   for (Eigen::Index j = 0; j < count; ++j) {
     const double sr = sin_rpy(0, j), cr = cos_rpy(0, j), sp = sin_rpy(1, j), cp = cos_rpy(1, j);
     const double sy = sin_rpy(2, j), cy = cos_rpy(2, j);
@@ -51,6 +52,10 @@ void BaseRows(const Rows& sin_rpy, const Rows& cos_rpy, const Rows& p, const Row
       base(omega_row[set] + 2, j) = yaw_dot - sp * roll_dot;
     }
     for (int r = 0; r < 3; ++r) base(15 + r, j) = p_dot(r, j);
+    // A logged angular velocity (--derivatives) in place of the one from the angles' rates.
+    if (omega_W != nullptr) {
+      for (int r = 0; r < 3; ++r) base(12 + r, j) = (*omega_W)(r, j);
+    }
   }
 }
 
@@ -129,6 +134,7 @@ class MotionRows {
     place(lanes.spin_row(1), motion.spin_raw_W);
     place(lanes.orbital_row(0), motion.orbital_W);
     place(lanes.orbital_row(1), motion.orbital_raw_W);
+    place(lanes.com_velocity_row(), motion.v_WCom);
     for (std::size_t f = 0; f < motion.foot_motion.size(); ++f) {
       FootMotion& fm = motion.foot_motion[f];
       const std::size_t first = lanes.foot_row(f);
@@ -348,7 +354,8 @@ std::optional<double> UniformStep(const TimeBase& time, DiagnosticSink& sink, co
 
 std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differentiator& differentiator,
                                               DiagnosticSink& sink, const std::string& path,
-                                              const Differentiator* base_differentiator) {
+                                              const Differentiator* base_differentiator,
+                                              DerivativeSource source) {
   const Differentiator& base_rates = base_differentiator != nullptr ? *base_differentiator : differentiator;
   if (!trial.model()) {
     sink.Error(path, 0, 0, "the trial names no robot model; the reference ZMP and the feet's poses need one "
@@ -374,7 +381,7 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   // for them in the heap the last analysis freed rather than in fresh pages, which cost a page
   // fault each on first touch. Every column is written below, unknown samples as NaN.
   motion.p_WCom.resize(3, N);
-  for (SeriesRows* momentum : {&motion.spin_W, &motion.spin_raw_W, &motion.orbital_W, &motion.orbital_raw_W}) {
+  for (SeriesRows* momentum : {&motion.spin_W, &motion.spin_raw_W, &motion.orbital_W, &motion.orbital_raw_W, &motion.v_WCom}) {
     momentum->resize(3, N);
   }
   motion.valid.assign(n, 0);
@@ -411,6 +418,42 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
     }
   }
 
+  // Logged velocities in place of the differentiated ones (--derivatives), each compared with the
+  // differentiated one first, so the user sees a lag or a filter in the log.
+  LoggedRates logged = ReadLoggedRates(trial, model, source, !base->fixed, sink, path);
+  motion.derivative_notes = std::move(logged.notes);
+  if (logged.joints.logged) {
+    const SeriesRows differentiated = rates.topRows(nq);
+    CompareRates(logged.joint, differentiated, motion.dt, logged.joints);
+    rates.topRows(nq) = logged.joint;
+  }
+  SeriesRows omega_W;  // the logged base angular velocity in world, when there is one
+  if (!base->fixed) {
+    if (logged.base_linear.logged) {
+      CompareRates(logged.base_v_W, p_dot, motion.dt, logged.base_linear);
+      p_dot = logged.base_v_W;
+    }
+    if (logged.base_angular.logged) {
+      SeriesRows omega_differentiated(3, N);
+      omega_W.resize(3, N);
+      for (Eigen::Index k = 0; k < N; ++k) {
+        const double roll = base->rpy(0, k), pitch = base->rpy(1, k), yaw = base->rpy(2, k);
+        const double sp = std::sin(pitch), cp = std::cos(pitch), sy = std::sin(yaw), cy = std::cos(yaw);
+        const double rd = rpy_dot(0, k), pd = rpy_dot(1, k), yd = rpy_dot(2, k);
+        omega_differentiated.col(k) = Eigen::Vector3d(-sy * pd + cy * cp * rd, cy * pd + sy * cp * rd, yd - sp * rd);
+        const Eigen::Vector3d w = logged.base_omega.col(k);
+        omega_W.col(k) = logged.omega_in_base ? Eigen::Vector3d(RpyToRotation(roll, pitch, yaw) * w) : w;
+      }
+      CompareRates(omega_W, omega_differentiated, motion.dt, logged.base_angular);
+    }
+  }
+  if (nq > 0) motion.derivative_choices.push_back(logged.joints);
+  if (!base->fixed) {
+    motion.derivative_choices.push_back(logged.base_linear);
+    motion.derivative_choices.push_back(logged.base_angular);
+  }
+  motion.com_velocity_logged = logged.joints.logged || logged.base_linear.logged || logged.base_angular.logged;
+
   // One sample per column (no channel when the model has no joints).
   const Eigen::MatrixXd* const q_logged = nq > 0 ? &q_channel->series.values() : nullptr;
   // A block of samples, one per column, one coordinate per row (each row's four neighbouring samples
@@ -421,7 +464,7 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
   BlockRows base_block = BlockRows::Zero(KinematicsLanes::kBaseRows, kBlockSamples);
   BlockRows rpy_block = BlockRows::Zero(3, kBlockSamples), sin_rpy = rpy_block, cos_rpy = rpy_block;
   BlockRows p_block = rpy_block, rpy_dot_block = rpy_block, rpy_dot_raw_block = rpy_block;
-  BlockRows p_dot_block = rpy_block;
+  BlockRows p_dot_block = rpy_block, omega_block = rpy_block;
   BlockRows rate_block = BlockRows::Zero(2 * nq, kBlockSamples);
   if (base->fixed) {
     // The root's own pose (its joint's X_PJ, which KinematicsLanes takes for a root that is not
@@ -459,7 +502,9 @@ std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differen
       rpy_dot_block.leftCols(count) = rpy_dot.middleCols(first, count);
       rpy_dot_raw_block.leftCols(count) = rpy_dot_raw.middleCols(first, count);
       p_dot_block.leftCols(count) = p_dot.middleCols(first, count);
-      BaseRows(sin_rpy, cos_rpy, p_block, rpy_dot_block, rpy_dot_raw_block, p_dot_block, count, base_block);
+      if (omega_W.size() > 0) omega_block.leftCols(count) = omega_W.middleCols(first, count);
+      BaseRows(sin_rpy, cos_rpy, p_block, rpy_dot_block, rpy_dot_raw_block, p_dot_block,
+               omega_W.size() > 0 ? &omega_block : nullptr, count, base_block);
     }
     // The block's rates side by side: the lanes below then read 2 nq neighbouring rows of the
     // block, which stay in cache, rather than 2 nq rows of the trial, which the prefetcher cannot

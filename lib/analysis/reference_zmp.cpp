@@ -81,6 +81,16 @@ struct PointTrack {
       d.RawDerivative(raw[r], 2, a_raw[r]);
     }
   }
+  // The same, with the velocity from logged rates (--derivatives): smoothed as the positions are,
+  // and differentiated once for the acceleration instead of the position twice. The raw series
+  // stay the positions' finite differences.
+  void FillWithVelocity(const SeriesRows& rows, const SeriesRows& velocity, const Differentiator& d) {
+    Fill(rows, d);
+    const std::vector<std::span<const double>> logged = RowsToRead(velocity, 0, 3);
+    const std::vector<std::span<double>> smoothed(v.begin(), v.end());
+    d.SmoothRows(logged, smoothed);
+    for (std::size_t r = 0; r < 3; ++r) d.DifferentiateSmoothed(v[r], 1, a[r]);
+  }
 };
 
 // The x and y rates of an angular momentum given at the samples, differentiated as a smoothed
@@ -167,7 +177,11 @@ ReferenceZmps ComputeReferenceZmps(const TrialMotion& motion, const Differentiat
   // and with +L̇_x for y (docs/analysis.md). So no link's acceleration is needed, only the CoM's
   // and the momenta's rates.
   PointTrack com(n);
-  com.Fill(motion.p_WCom, differentiator);
+  if (motion.com_velocity_logged) {
+    com.FillWithVelocity(motion.p_WCom, motion.v_WCom, differentiator);
+  } else {
+    com.Fill(motion.p_WCom, differentiator);
+  }
   ZmpSums sums(n), sums_raw(n);
   const double M = motion.total_mass;
   sums.AddPointMass(M, com.p[0].data(), com.p[1].data(), com.p[2].data(), com.a[0].data(), com.a[1].data(),

@@ -41,6 +41,13 @@ constexpr std::array kUnits{
     UnitEntry{"deg/s", {Dimension::kAngularVelocity, kDeg}},
     UnitEntry{"m/s2", {Dimension::kAcceleration, 1.0}},
     UnitEntry{"m/s^2", {Dimension::kAcceleration, 1.0}},
+    UnitEntry{"mm/s2", {Dimension::kAcceleration, 1e-3}},
+    UnitEntry{"mm/s^2", {Dimension::kAcceleration, 1e-3}},
+    UnitEntry{"g0", {Dimension::kAcceleration, kStandardGravity}},
+    UnitEntry{"rad/s2", {Dimension::kAngularAcceleration, 1.0}},
+    UnitEntry{"rad/s^2", {Dimension::kAngularAcceleration, 1.0}},
+    UnitEntry{"deg/s2", {Dimension::kAngularAcceleration, kDeg}},
+    UnitEntry{"deg/s^2", {Dimension::kAngularAcceleration, kDeg}},
 };
 }  // namespace
 

@@ -21,7 +21,11 @@ namespace {
 constexpr Role kRoles[] = {Role::kJointPositions, Role::kJointVelocities, Role::kJointTorques, Role::kBasePosition,
                            Role::kBaseRpy,        Role::kBaseQuaternion,  Role::kFootForce,    Role::kFootMoment,
                            Role::kLinkPosition,   Role::kComPosition,     Role::kPlannedZmp,   Role::kPlannedCom,
-                           Role::kPlannedContact, Role::kTrueCop,         Role::kTrueCom,      Role::kOther};
+                           Role::kPlannedContact, Role::kTrueCop,         Role::kTrueCom,      Role::kOther,
+                           // logged derivatives (--derivatives)
+                           Role::kJointAccelerations, Role::kBaseLinearVelocity, Role::kBaseAngularVelocity,
+                           Role::kBaseLinearAcceleration, Role::kBaseAngularAcceleration, Role::kImuAngularVelocity,
+                           Role::kImuLinearAcceleration};
 
 // What a channel's `frame` may be for its role; empty when allowed. Nothing is accepted and then
 // ignored: world-valued roles are in world only, joint values and flags have no frame, wrenches
@@ -35,8 +39,20 @@ std::string CheckChannelFrame(Role role, const std::string& qualifier, const std
       ParseWrenchFrame(frame, qualifier, problem);
       return problem;
     }
+    case Role::kBaseAngularVelocity:
+    case Role::kBaseAngularAcceleration:
+      // Gyro-like rates are as often logged in the base frame as in world.
+      if (frame == "W" || frame == "world" || frame == "B" || frame == "base") return {};
+      return fmt::format("frame \"{}\" for {}: expected W (world) or B (the base frame)", frame, ToString(role));
+    case Role::kImuAngularVelocity:
+    case Role::kImuLinearAcceleration:
+      // An IMU reads in its own frame, the sensor the qualifier names: nothing else to say.
+      if (frame.empty() || frame == "sensor" || frame == "S") return {};
+      return fmt::format("frame \"{}\" for {}: an IMU's readings are in its own frame (frame: sensor, or none)",
+                         frame, ToString(role));
     case Role::kJointPositions:
     case Role::kJointVelocities:
+    case Role::kJointAccelerations:
     case Role::kJointTorques:
     case Role::kPlannedContact:
       return fmt::format("{} take no 'frame' (frame \"{}\" would be ignored)", ToString(role), frame);

@@ -24,6 +24,16 @@ Aliases AliasesOf(Role role) {
       return {{"x", "fx"}, {"y", "fy"}, {"z", "fz"}};
     case Role::kFootMoment:
       return {{"x", "mx", "tx", "nx"}, {"y", "my", "ty", "ny"}, {"z", "mz", "tz", "nz"}};
+    case Role::kBaseLinearVelocity:
+      return {{"x", "vx"}, {"y", "vy"}, {"z", "vz"}};
+    case Role::kBaseAngularVelocity:
+    case Role::kImuAngularVelocity:
+      return {{"x", "wx", "omegax", "gx"}, {"y", "wy", "omegay", "gy"}, {"z", "wz", "omegaz", "gz"}};
+    case Role::kBaseLinearAcceleration:
+    case Role::kImuLinearAcceleration:
+      return {{"x", "ax"}, {"y", "ay"}, {"z", "az"}};
+    case Role::kBaseAngularAcceleration:
+      return {{"x", "alphax", "dwx"}, {"y", "alphay", "dwy"}, {"z", "alphaz", "dwz"}};
     case Role::kPlannedZmp:
     case Role::kTrueCop:
     case Role::kBasePosition:

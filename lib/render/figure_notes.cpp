@@ -35,17 +35,29 @@ std::string TrialNote(const ZmpAnalysis& a, const TimeWindow& window) {
 
 std::string SmoothingNote(const ZmpAnalysis& a) {
   const DerivativeOptions& d = a.options.derivatives;
-  const std::string smoothing = d.lowpass.enabled ? Butterworth(d.lowpass) : "no low-pass";
+  // A cut-off the residual analysis chose says so (--lowpass-hz auto).
+  const auto chosen = [&a](bool base) {
+    for (const CutoffChoice& c : a.cutoff_choices) {
+      if ((c.group == "joints") != base && c.result.found) return std::string(" (auto, residual analysis)");
+    }
+    return std::string();
+  };
+  const std::string smoothing = d.lowpass.enabled ? Butterworth(d.lowpass) + chosen(false) : "no low-pass";
   const std::string derivative =
       d.savitzky_golay.enabled
           ? fmt::format("Savitzky-Golay order {}, {:g} s ({} samples)", d.savitzky_golay.order,
                         d.savitzky_golay.window_s, a.savitzky_golay_window_samples)
           : std::string("central finite differences");
   // The base's own smoothing only when it has one: the notes of other trials stay as they were.
-  const std::string base = d.base_lowpass ? "; base: " + (d.base_lowpass->enabled ? Butterworth(*d.base_lowpass)
+  const std::string base = d.base_lowpass ? "; base: " + (d.base_lowpass->enabled ? Butterworth(*d.base_lowpass) + chosen(true)
                                                                                    : std::string("no low-pass"))
                                           : std::string();
-  return fmt::format("motion: {}; {}{}", smoothing, derivative, base);
+  // Logged velocities in place of differentiated ones (--derivatives), only when some are.
+  std::string logged;
+  for (const DerivativeChoice& c : a.motion.derivative_choices) {
+    if (c.logged) logged += (logged.empty() ? "; logged: " : ", ") + c.quantity;
+  }
+  return fmt::format("motion: {}; {}{}{}", smoothing, derivative, base, logged);
 }
 
 std::string RawNote() { return "raw: central finite differences of the logged motion, unsmoothed"; }

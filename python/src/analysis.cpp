@@ -140,8 +140,23 @@ struct Keywords {
       dcm_height, xcom_length;
   std::optional<int> lowpass_order, sg_order;
   bool no_lowpass{false}, no_base_lowpass{false}, no_savitzky_golay{false}, no_mass_compensation{false};
+  bool lowpass_auto{false}, base_lowpass_auto{false};  // lowpass_hz="auto", base_lowpass_hz="auto"
+  std::optional<std::string> derivatives;               // "auto", "logged", "differentiate"
   std::optional<std::vector<double>> sweep;
 };
+
+// A cut-off keyword: None, a number of hertz, or "auto" (the CLI's --lowpass-hz auto).
+std::optional<double> CutoffKeyword(const py::object& value, const char* name, bool& is_auto) {
+  if (value.is_none()) return std::nullopt;
+  if (py::isinstance<py::str>(value)) {
+    if (value.cast<std::string>() == "auto") {
+      is_auto = true;
+      return std::nullopt;
+    }
+    throw py::value_error(std::string(name) + ": a cut-off in Hz, 'auto' or None");
+  }
+  return value.cast<double>();
+}
 
 AnalysisOptions Resolve(const Keywords& k) {
   AnalysisOptions o;
@@ -151,6 +166,14 @@ AnalysisOptions Resolve(const Keywords& k) {
     s.lowpass_given = true;
   }
   if (k.lowpass_order) o.derivatives.lowpass.order = *k.lowpass_order;
+  s.lowpass_auto = k.lowpass_auto;
+  s.base_lowpass_auto = k.base_lowpass_auto;
+  if (k.derivatives) {
+    if (*k.derivatives == "auto") o.derivatives.source = DerivativeSource::kAuto;
+    else if (*k.derivatives == "logged") o.derivatives.source = DerivativeSource::kLogged;
+    else if (*k.derivatives == "differentiate") o.derivatives.source = DerivativeSource::kDifferentiate;
+    else throw py::value_error("derivatives: '" + *k.derivatives + "' is none of 'auto', 'logged', 'differentiate'");
+  }
   if (k.sg_window) o.derivatives.savitzky_golay.window_s = *k.sg_window;
   if (k.sg_order) o.derivatives.savitzky_golay.order = *k.sg_order;
   if (k.contact_on) o.contact.on_threshold_N = *k.contact_on;
@@ -206,10 +229,11 @@ std::string AnalyzeDoc() {
          "comparisons. Every keyword is the CLI option of the same name (--lowpass-hz is lowpass_hz); None keeps "
          "the CLI's default:\n"
          "  lowpass_hz: motion smoothing cut-off [Hz] (" + num(d.derivatives.lowpass.cutoff_hz) +
-         ", held to half of Nyquist unless given)\n"
+         ", held to half of Nyquist unless given), or 'auto': Winter's residual analysis of the joint angles\n"
          "  lowpass_order: Butterworth order (" + std::to_string(d.derivatives.lowpass.order) + ", run twice)\n"
          "  no_lowpass: no motion smoothing\n"
-         "  base_lowpass_hz: the base pose's own cut-off [Hz] (the motion's); no_base_lowpass: none\n"
+         "  base_lowpass_hz: the base pose's own cut-off [Hz] or 'auto' (the motion's); no_base_lowpass: none\n"
+         "  derivatives: 'auto' (logged velocities where the trial has them), 'logged' or 'differentiate' (auto)\n"
          "  sg_window: Savitzky-Golay window [s] (" + num(d.derivatives.savitzky_golay.window_s) + ")\n"
          "  sg_order: Savitzky-Golay order (" + std::to_string(d.derivatives.savitzky_golay.order) + ")\n"
          "  no_savitzky_golay: central finite differences instead\n"
@@ -305,20 +329,21 @@ void RegisterAnalysis(py::module_& m) {
   static const std::string doc = AnalyzeDoc();
   m.def(
       "analyze",
-      [](const TrialHandle& trial, std::optional<double> lowpass_hz, std::optional<int> lowpass_order, bool no_lowpass,
-         std::optional<double> base_lowpass_hz, bool no_base_lowpass, std::optional<double> sg_window,
+      [](const TrialHandle& trial, const py::object& lowpass_hz, std::optional<int> lowpass_order, bool no_lowpass,
+         const py::object& base_lowpass_hz, bool no_base_lowpass, std::optional<double> sg_window,
          std::optional<int> sg_order, bool no_savitzky_golay, std::optional<double> wrench_lowpass_hz,
          std::optional<double> contact_on, std::optional<double> contact_off, std::optional<double> min_contact,
          std::optional<double> min_gap, std::optional<double> max_zmp_speed, std::optional<double> outside_sole,
          std::optional<double> h_ref, std::optional<double> plane_z, bool no_mass_compensation,
          std::optional<std::vector<double>> sweep, std::optional<double> max_lag,
          std::optional<double> max_logged_link_rms, std::optional<double> dcm_height,
-         std::optional<double> xcom_length) {
+         std::optional<double> xcom_length, std::optional<std::string> derivatives) {
         Keywords k;
-        k.lowpass_hz = lowpass_hz;
+        k.lowpass_hz = CutoffKeyword(lowpass_hz, "lowpass_hz", k.lowpass_auto);
+        k.derivatives = std::move(derivatives);
         k.lowpass_order = lowpass_order;
         k.no_lowpass = no_lowpass;
-        k.base_lowpass_hz = base_lowpass_hz;
+        k.base_lowpass_hz = CutoffKeyword(base_lowpass_hz, "base_lowpass_hz", k.base_lowpass_auto);
         k.no_base_lowpass = no_base_lowpass;
         k.sg_window = sg_window;
         k.sg_order = sg_order;
@@ -348,7 +373,7 @@ void RegisterAnalysis(py::module_& m) {
       py::arg("max_zmp_speed") = py::none(), py::arg("outside_sole") = py::none(), py::arg("h_ref") = py::none(),
       py::arg("plane_z") = py::none(), py::arg("no_mass_compensation") = false, py::arg("sweep") = py::none(),
       py::arg("max_lag") = py::none(), py::arg("max_logged_link_rms") = py::none(), py::arg("dcm_height") = py::none(),
-      py::arg("xcom_length") = py::none(), doc.c_str());
+      py::arg("xcom_length") = py::none(), py::arg("derivatives") = py::none(), doc.c_str());
 }
 
 }  // namespace zmpkit::python

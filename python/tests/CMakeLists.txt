@@ -12,6 +12,7 @@ set(ZMPKIT_PYTHON_TESTS
   figures  # the 2-D figure set against zmpkit figures' files, byte for byte; Figure's PNG for notebooks
   report  # batch reports: the CLI's metrics tables, progress per trial, results the CLI reuses
   stubs  # the .pyi name every class, function and member; everything has a docstring
+  derivatives  # lowpass_hz="auto" and derivatives= against the CLI
   install  # cmake --install into a scratch prefix, imported from there by a clean python3
 )
 foreach(name IN LISTS ZMPKIT_PYTHON_TESTS)

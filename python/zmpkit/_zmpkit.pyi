@@ -1,7 +1,7 @@
 """Type stubs of zmpkit's compiled extension (python/src/*.cpp)."""
 
 import os
-from typing import Any, Callable, Optional, Sequence, Union
+from typing import Any, Callable, Literal, Optional, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -161,8 +161,9 @@ class Analysis:
     def write(self, out: _Path) -> None:
         """Writes series.csv, events.csv, intervals.csv, sweep.csv and metrics.json into the folder out."""
 
-def analyze(trial: Trial, *, lowpass_hz: Optional[float] = None, lowpass_order: Optional[int] = None,
-            no_lowpass: bool = False, base_lowpass_hz: Optional[float] = None, no_base_lowpass: bool = False,
+def analyze(trial: Trial, *, lowpass_hz: Union[float, Literal["auto"], None] = None, lowpass_order: Optional[int] = None,
+            no_lowpass: bool = False, base_lowpass_hz: Union[float, Literal["auto"], None] = None,
+            no_base_lowpass: bool = False,
             sg_window: Optional[float] = None, sg_order: Optional[int] = None, no_savitzky_golay: bool = False,
             wrench_lowpass_hz: Optional[float] = None, contact_on: Optional[float] = None,
             contact_off: Optional[float] = None, min_contact: Optional[float] = None,
@@ -170,7 +171,8 @@ def analyze(trial: Trial, *, lowpass_hz: Optional[float] = None, lowpass_order: 
             outside_sole: Optional[float] = None, h_ref: Optional[float] = None, plane_z: Optional[float] = None,
             no_mass_compensation: bool = False, sweep: Optional[Sequence[float]] = None,
             max_lag: Optional[float] = None, max_logged_link_rms: Optional[float] = None,
-            dcm_height: Optional[float] = None, xcom_length: Optional[float] = None) -> Analysis:
+            dcm_height: Optional[float] = None, xcom_length: Optional[float] = None,
+            derivatives: Optional[Literal["auto", "logged", "differentiate"]] = None) -> Analysis:
     """Analyses a trial (zmpkit analyze); each keyword is the CLI option of that name, None its default.
     Raises ValueError for a refused setting, ZmpkitError for a trial that cannot be analysed."""
 

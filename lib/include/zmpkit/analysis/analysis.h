@@ -20,6 +20,7 @@
 #include "zmpkit/analysis/phases.h"
 #include "zmpkit/analysis/polygon.h"
 #include "zmpkit/analysis/reference_zmp.h"
+#include "zmpkit/analysis/residual_analysis.h"
 #include "zmpkit/analysis/spikes.h"
 #include "zmpkit/core/diagnostics.h"
 #include "zmpkit/core/trial.h"
@@ -103,6 +104,14 @@ struct SanityCheck {
   std::string detail;
 };
 
+/// A cut-off chosen by residual analysis (--lowpass-hz auto), per group of signals sharing a filter:
+/// "joints", "base_position", "base_angles" (analysis/auto_cutoffs.h says why these groups).
+struct CutoffChoice {
+  std::string group;
+  ResidualAnalysis result;  ///< the analysis (found or not, and why not)
+  double used_hz{0.0};      ///< the cut-off the group's filter used (the base's: the higher of its two)
+};
+
 struct ZmpAnalysis {
   std::string trial_name;
   AnalysisOptions options;
@@ -113,6 +122,8 @@ struct ZmpAnalysis {
   int savitzky_golay_window_samples{0};
   /// What the rate changed in the settings (ScaledToRate), as said to the user.
   std::vector<std::string> setting_notes;
+  /// The cut-offs --lowpass-hz auto chose (empty without it).
+  std::vector<CutoffChoice> cutoff_choices;
   TrialMotion motion;
   ReferenceZmps reference;
   /// The trial's logged link positions against the kinematics, and Eq.4 from them when every

@@ -14,6 +14,8 @@ struct AnalysisSwitches {
   bool lowpass_given{false};         ///< the motion cut-off was given: taken as is, not scaled with the rate
   double base_lowpass_hz{0.0};       ///< > 0: the base pose's own cut-off [Hz]
   bool no_base_lowpass{false};       ///< no smoothing of the base pose
+  bool lowpass_auto{false};          ///< --lowpass-hz auto: the motion's cut-off by residual analysis
+  bool base_lowpass_auto{false};     ///< --base-lowpass-hz auto (also implied by lowpass_auto, unless the base has its own)
   bool no_savitzky_golay{false};     ///< central finite differences instead of Savitzky-Golay
   bool no_mass_compensation{false};  ///< do not add back the mass below the foot sensors
   double wrench_lowpass_hz{0.0};     ///< > 0: smooth the foot wrenches at this cut-off [Hz]

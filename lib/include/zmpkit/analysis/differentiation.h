@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "zmpkit/analysis/filters.h"
@@ -17,6 +18,14 @@ namespace zmpkit {
 /// The defaults were chosen on the sample trials' ground truth (docs/analysis.md, "Choosing the
 /// smoothing"): a walking robot's ZMP moves fast at every touchdown, so a low cut-off (the 6-10 Hz
 /// of gait labs' marker data) smears real impacts; joint encoders are far less noisy than markers.
+/// Where the motion's velocities come from (--derivatives): auto, the logged ones where the trial
+/// has them; logged, the same, and a warning for each quantity that has none; differentiate, the
+/// positions differentiated whatever is logged.
+enum class DerivativeSource { kAuto, kLogged, kDifferentiate };
+
+/// "auto", "logged", "differentiate".
+std::string_view ToString(DerivativeSource source);
+
 struct DerivativeOptions {
   /// Differentiation: a cubic over 0.03 s (5 samples at 100 Hz, 31 at 1 kHz); off = central
   /// finite differences.
@@ -32,6 +41,14 @@ struct DerivativeOptions {
   /// The base pose's own smoothing before its rates (--base-lowpass-hz): a real base estimate is
   /// noisier than the encoders. Empty: the joints' (`lowpass`).
   std::optional<ButterworthOptions> base_lowpass;
+  /// --lowpass-hz auto: the motion's cut-off chosen from the joints' logged angles by Winter's
+  /// residual analysis (residual_analysis.h); `lowpass.cutoff_hz` stays where none is found.
+  bool lowpass_auto{false};
+  /// --base-lowpass-hz auto (and --lowpass-hz auto without a base cut-off): the base pose's own
+  /// cut-off chosen from its logged position and angles.
+  bool base_lowpass_auto{false};
+  /// --derivatives: logged velocities in place of differentiated ones (motion.h, DerivativeChoice).
+  DerivativeSource source{DerivativeSource::kAuto};
 };
 
 /// The share of the Nyquist frequency a default cut-off is held to (DerivativeOptions).

@@ -6,6 +6,7 @@
 /// place the analysis runs kinematics; everything after it works on series.
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -55,6 +56,23 @@ struct FootMotion {
   SeriesRows R_WS;  ///< 9 x n sensor rotation, row-major entries R00 R01 ... R22
 };
 
+/// Where one of the motion's velocities came from (--derivatives), and how the logged one compares
+/// with the differentiated one when both exist.
+struct DerivativeChoice {
+  std::string quantity;  ///< "joint velocities", "base linear velocity", "base angular velocity"
+  std::string source;    ///< "logged joint_velocities", "differentiated", "logged imu_angular_velocity:imu ..."
+  bool logged{false};    ///< the logged values are used
+  /// Samples where a logged value is NaN while the positions are known: the quantities that need
+  /// it are NaN there (masked, never filled from differentiated values).
+  std::size_t masked_samples{0};
+  /// Logged against differentiated (smoothed), over the samples both have: the RMS difference over
+  /// every component [rad/s or m/s] and the logged one's lag behind the differentiated one [s]
+  /// (positive: the logged one is late, as a filtered estimate is), of the component that moves most.
+  double rms_difference{std::numeric_limits<double>::quiet_NaN()};
+  double lag_s{std::numeric_limits<double>::quiet_NaN()};
+  double rms_differentiated{std::numeric_limits<double>::quiet_NaN()};  ///< the differentiated one's RMS, for scale
+};
+
 struct TrialMotion {
   double dt{0.0};                    ///< the trial's sample step [s]
   std::vector<std::uint8_t> valid;   ///< 1 where base pose and every joint position were known
@@ -77,6 +95,13 @@ struct TrialMotion {
   std::vector<FootGeometry> feet;    ///< left foot first
   std::vector<FootMotion> foot_motion;
   std::string base_source;           ///< "base_position + base_rpy", "fixed", ...
+  /// The whole-body CoM's velocity from the kinematics of the smoothed rates (3 x n): used for the
+  /// CoM's acceleration in place of its position's second derivative when `com_velocity_logged`
+  /// (some rate was logged, DerivativeChoice); else only computed.
+  SeriesRows v_WCom;
+  bool com_velocity_logged{false};
+  std::vector<DerivativeChoice> derivative_choices;  ///< joints, then the base's (floating base)
+  std::vector<std::string> derivative_notes;         ///< what was logged but not used, and why
 };
 
 /// The feet of a trial: the model's force/torque sensors that have both foot_force and
@@ -119,6 +144,7 @@ std::optional<BaseChannels> FindBaseChannels(const Trial& trial, const RobotMode
 /// `differentiator` (DerivativeOptions::base_lowpass).
 std::optional<TrialMotion> ComputeTrialMotion(const Trial& trial, const Differentiator& differentiator,
                                               DiagnosticSink& sink, const std::string& path,
-                                              const Differentiator* base_differentiator = nullptr);
+                                              const Differentiator* base_differentiator = nullptr,
+                                              DerivativeSource source = DerivativeSource::kAuto);
 
 }  // namespace zmpkit

@@ -14,7 +14,7 @@ inline constexpr double kStandardGravity = 9.80665;
 
 /// The physical dimension a unit measures, so that "mm" is never accepted for an angle.
 enum class Dimension { kDimensionless, kTime, kLength, kAngle, kMass, kForce, kTorque,
-                       kVelocity, kAngularVelocity, kAcceleration };
+                       kVelocity, kAngularVelocity, kAcceleration, kAngularAcceleration };
 
 struct UnitInfo {
   Dimension dimension;
@@ -23,7 +23,7 @@ struct UnitInfo {
 
 /// Looks up a unit by its usual spelling: "s", "ms", "us", "ns", "m", "cm", "mm", "rad", "deg",
 /// "kg", "g", "N", "kN", "N.m"/"Nm"/"N*m", "N.mm"/"Nmm", "m/s", "mm/s", "rad/s", "deg/s",
-/// "m/s2"/"m/s^2", "1"/"" (dimensionless). Returns nullopt for a spelling it does not know.
+/// "m/s2"/"m/s^2", "mm/s2", "g0" (standard gravity), "rad/s2"/"deg/s2" (and "^2"), "1"/"" (dimensionless). Returns nullopt for a spelling it does not know.
 std::optional<UnitInfo> LookUpUnit(std::string_view spelling);
 
 inline constexpr double DegToRad(double degrees) { return degrees * (kPi / 180.0); }
