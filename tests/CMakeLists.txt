@@ -167,4 +167,4 @@ add_dependencies(bag_info_cli_test zmpkit_cli)
 # analysis: the cut-off chosen from the data (Winter's residual analysis, --lowpass-hz auto) and logged
 # derivatives used in place of differentiated ones (--derivatives)
 zmpkit_add_test(derivatives_test SOURCES analysis/residual_analysis_test.cpp analysis/logged_derivatives_test.cpp
-  io/manifest_derivatives_test.cpp)
+  io/manifest_derivatives_test.cpp analysis/lowpass_auto_real_test.cpp)

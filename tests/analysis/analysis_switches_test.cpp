@@ -56,5 +56,35 @@ TEST(AnalysisSwitches, NoBaseLowpassTurnsTheBaseFilterOffUnlessACutoffIsGiven) {
   EXPECT_EQ(on.derivatives.base_lowpass->cutoff_hz, 4.0);
 }
 
+// --lowpass-hz auto: the motion's cut-off and the base's (unless the base has its own, or none) by
+// residual analysis, no rate scaling of a default it replaces; --base-lowpass-hz auto alone: the base's only.
+TEST(AnalysisSwitches, LowpassAutoReachesTheBaseUnlessItHasItsOwn) {
+  AnalysisSwitches s;
+  s.lowpass_auto = true;
+  AnalysisOptions r = ResolveAnalysisOptions({}, s);
+  EXPECT_TRUE(r.derivatives.lowpass_auto);
+  EXPECT_TRUE(r.derivatives.base_lowpass_auto);
+  EXPECT_FALSE(r.derivatives.lowpass_scales_with_rate);
+  s.base_lowpass_hz = 4.0;
+  r = ResolveAnalysisOptions({}, s);
+  EXPECT_FALSE(r.derivatives.base_lowpass_auto);
+  EXPECT_EQ(r.derivatives.base_lowpass->cutoff_hz, 4.0);
+  s = {};
+  s.lowpass_auto = true;
+  s.no_base_lowpass = true;
+  EXPECT_FALSE(ResolveAnalysisOptions({}, s).derivatives.base_lowpass_auto);
+  s = {};
+  s.base_lowpass_auto = true;
+  r = ResolveAnalysisOptions({}, s);
+  EXPECT_FALSE(r.derivatives.lowpass_auto);
+  EXPECT_TRUE(r.derivatives.base_lowpass_auto);
+  EXPECT_TRUE(r.derivatives.lowpass_scales_with_rate);
+  // --no-lowpass wins over auto.
+  s = {};
+  s.lowpass_auto = true;
+  s.no_lowpass = true;
+  EXPECT_FALSE(ResolveAnalysisOptions({}, s).derivatives.lowpass_auto);
+}
+
 }  // namespace
 }  // namespace zmpkit
