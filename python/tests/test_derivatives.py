@@ -9,7 +9,7 @@ from conftest import run_cli, sample
 
 
 def settings(analysis):
-    return analysis.metrics()["settings"]
+    return analysis.metrics["settings"]
 
 
 def test_lowpass_auto_chooses_and_reports_the_cut_offs():

@@ -52,7 +52,7 @@ TEST(LowpassAutoRealTest, SampleRobotWalkFindsTheRoundingAsItsNoise) {
   ASSERT_NE(full, nullptr);
   EXPECT_LT(full->planar.rms, 0.010);
   RecordProperty("joints_cutoff_hz", std::to_string(joints->result.cutoff_hz));
-  RecordProperty("joints_noise_rms_rad", std::to_string(joints->result.noise_rms));
+  RecordProperty("joints_noise_rms_nrad", std::to_string(joints->result.noise_rms * 1e9));
   RecordProperty("full_vs_planned_rms_mm", std::to_string(full->planar.rms * 1e3));
   for (const char* group : {"base_position", "base_angles"}) {
     const CutoffChoice* c = Choice(*a, group);
