@@ -32,9 +32,7 @@ TEST(EurobenchCli, InfoAnalyzeExportFiguresOnTheFolder) {
   EXPECT_FALSE(summary.empty());
   EXPECT_TRUE(std::filesystem::exists(out + "/analysis/metrics.json"));
 
-  // zmpkit's export carries robot.yaml's feet and soles in its manifest. (Reading that manifest back
-  // needs the derivative roles in manifests, #18's derivatives work; --with-model's bundle check
-  // counts the soles robot.yaml supplied against the bare model's: see the report.)
+  // zmpkit's export carries robot.yaml's feet and soles in its manifest (ExportedWithItsModel... reads it back).
   const CliRun exported = RunCli("export " + folder.string() + " --out " + out + "/export");
   ASSERT_EQ(exported.exit_code, 0) << exported.err;
   std::ifstream in(out + "/export/trial.yaml");
@@ -45,6 +43,31 @@ TEST(EurobenchCli, InfoAnalyzeExportFiguresOnTheFolder) {
 
   const CliRun figures = RunCli("figures " + folder.string() + " --out " + out + "/figures --formats svg --fig1-time 1");
   EXPECT_EQ(figures.exit_code, 0) << figures.err;
+}
+
+// The exported folder travels: with --with-model it holds the Lua model, and its manifest the feet and
+// soles robot.yaml gave and the logged rates; analysed from there it gives the folder's numbers. (The
+// bundle's check compares the copied file with the original file, not with the trial's model, which
+// robot.yaml's soles were added to.)
+TEST(EurobenchCli, ExportedWithItsModelAnalysesAsTheFolder) {
+  ZMPKIT_SHARED_DATA_OR_SKIP(folder, "eurobench-reemc/12_fall_mid");
+  const std::string out = testing::FreshTempDir("eurobench_cli_travel");
+  const CliRun exported = RunCli("export " + folder.string() + " --with-model --out " + out + "/export");
+  ASSERT_EQ(exported.exit_code, 0) << exported.err;
+  EXPECT_TRUE(std::filesystem::exists(out + "/export/model/model/reemc.lua")) << exported.out;
+
+  const CliRun original = RunCli("analyze " + folder.string() + " --out " + out + "/a");
+  const CliRun travelled = RunCli("analyze " + out + "/export --out " + out + "/b");
+  ASSERT_EQ(original.exit_code, 0) << original.err;
+  ASSERT_EQ(travelled.exit_code, 0) << travelled.err;
+  const auto metrics = [](const std::string& dir) {
+    std::ifstream in(dir + "/metrics.json");
+    return nlohmann::json::parse(in);
+  };
+  const nlohmann::json a = metrics(out + "/a"), b = metrics(out + "/b");
+  // The CSV carries every value to the round trip (shortest doubles): the margins are the folder's.
+  ASSERT_TRUE(a.contains("margins")) << a.dump().substr(0, 400);
+  EXPECT_EQ(a["margins"].dump(), b["margins"].dump());
 }
 
 TEST(EurobenchCli, AMissingFtFileExitsThreeNamingIt) {
