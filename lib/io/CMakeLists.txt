@@ -28,6 +28,7 @@ target_sources(zmpkit_core PRIVATE
   hrpsys_seqplay_importer.cpp
   import_report.cpp
   import_report_json.cpp  # zmpkit info --json and Trial.report: one document
+  yaml_checker.cpp  # YAML sections: errors at their line, strict keys (manifests, datasets:)
   line_reader.cpp
   manifest.cpp
   manifest_importer.cpp

@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "io/manifest_keys.h"
+#include "io/yaml_checker.h"
 #include "zmpkit/analysis/wrench_frame.h"
 #include "zmpkit/core/units.h"
 
@@ -65,38 +66,10 @@ std::string CheckChannelFrame(Role role, const std::string& qualifier, const std
 }
 
 // Reads one manifest node by node; every error names the manifest line and column of the node.
-class Reader {
+class Reader : public YamlChecker {
  public:
-  Reader(std::string path, DiagnosticSink& sink) : path_(std::move(path)), sink_(sink) {}
-  bool ok() const { return ok_; }
+  using YamlChecker::YamlChecker;
 
-  void Error(const YAML::Node& node, std::string message) {
-    const YAML::Mark mark = node.Mark();
-    sink_.Error(path_, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0, std::move(message));
-    ok_ = false;
-  }
-  // Every key of a map must be one of `valid`: an unknown key is an error at its line, naming the
-  // nearest valid one (a typo such as "rpy_units" must not pass as if it were absent).
-  void Keys(const YAML::Node& node, std::span<const std::string_view> valid, std::string_view where) {
-    if (!node.IsMap()) return;
-    for (const auto& entry : node) {
-      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
-      if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
-      const std::string nearest = NearestKey(key, valid);
-      Error(entry.first, fmt::format("unknown key \"{}\" in {}{}; expected one of {}", key, where,
-                                     nearest.empty() ? std::string() : fmt::format(" (did you mean \"{}\"?)", nearest),
-                                     fmt::join(valid, ", ")));
-    }
-  }
-  static int Line(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
-
-  std::string String(const YAML::Node& node, const char* what) {
-    if (!node.IsScalar()) {
-      Error(node, fmt::format("'{}' must be a single value", what));
-      return {};
-    }
-    return node.Scalar();
-  }
   // Doubles are parsed from the exact text (fast_float rounds correctly), so exports round-trip.
   double Number(const YAML::Node& node, const char* what) {
     if (node.IsScalar()) {
@@ -308,10 +281,6 @@ class Reader {
     return file;
   }
 
- private:
-  std::string path_;
-  DiagnosticSink& sink_;
-  bool ok_{true};
 };
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "io/manifest.h"
 #include "io/manifest_keys.h"
+#include "io/yaml_checker.h"
 #include "zmpkit/core/units.h"
 
 namespace zmpkit::io::hdf5 {
@@ -20,34 +21,9 @@ constexpr std::string_view kSectionKeys[] = {"time", "time_unit", "orientation",
 constexpr std::string_view kChannelKeys[] = {"dataset", "role",    "qualifier", "frame",       "components", "rows",
                                              "columns", "unit",    "time",      "orientation", "interpolation"};
 
-class SectionReader {
+class SectionReader : public YamlChecker {
  public:
-  SectionReader(std::string path, DiagnosticSink& sink) : path_(std::move(path)), sink_(sink) {}
-  bool ok() const { return ok_; }
-  static int Line(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
-  void Error(const YAML::Node& node, std::string message) {
-    const YAML::Mark mark = node.Mark();
-    sink_.Error(path_, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0, std::move(message));
-    ok_ = false;
-  }
-  void Keys(const YAML::Node& node, std::span<const std::string_view> valid, std::string_view where) {
-    if (!node.IsMap()) return;
-    for (const auto& entry : node) {
-      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
-      if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
-      const std::string nearest = NearestKey(key, valid);
-      Error(entry.first, fmt::format("unknown key \"{}\" in {}{}; expected one of {}", key, where,
-                                     nearest.empty() ? std::string() : fmt::format(" (did you mean \"{}\"?)", nearest),
-                                     fmt::join(valid, ", ")));
-    }
-  }
-  std::string String(const YAML::Node& node, const char* what) {
-    if (!node.IsScalar()) {
-      Error(node, fmt::format("'{}' must be a single value", what));
-      return {};
-    }
-    return node.Scalar();
-  }
+  using YamlChecker::YamlChecker;
   std::optional<Orientation> OrientationOf(const YAML::Node& node) {
     const std::string text = String(node, "orientation");
     std::optional<Orientation> o = OrientationFromString(text);
@@ -71,10 +47,6 @@ class SectionReader {
     return indices;
   }
 
- private:
-  std::string path_;
-  DiagnosticSink& sink_;
-  bool ok_{true};
 };
 
 // The manifest's roles, and the logged derivatives' (trial.h; the CSV manifest does not read them
