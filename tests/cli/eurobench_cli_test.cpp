@@ -24,6 +24,8 @@ TEST(EurobenchCli, InfoAnalyzeExportFiguresOnTheFolder) {
   EXPECT_NE(info.out.find("(format eurobench)"), std::string::npos) << info.out;
   EXPECT_NE(info.out.find("foot ftl (left"), std::string::npos) << info.out;
   EXPECT_NE(info.out.find("wrench frame world_at_sensor"), std::string::npos) << info.out;
+  // robot.yaml supplies the soles: the Lua model's own lack of them is no news to the user.
+  EXPECT_EQ(info.err.find("the model has no soles"), std::string::npos) << info.err;
 
   const std::string out = testing::FreshTempDir("eurobench_cli");
   const CliRun analyze = RunCli("analyze " + folder.string() + " --out " + out + "/analysis --json");

@@ -208,7 +208,8 @@ void AddSolesFromBoxes(const ModelLoadOptions& options, const std::string& path_
                                why.empty() ? std::string() : fmt::format(" ({})", fmt::join(why, "; ")))});
     }
   }
-  if (feet.empty() && model.soles.empty()) {
+  // Soles a trial supplies (a manifest's soles:, a Eurobench robot.yaml) make the note untrue.
+  if (feet.empty() && model.soles.empty() && options.supplied_soles.empty()) {
     sink.Note(path_text, 0, 0, "no link looks like a foot (no name holds 'foot', 'ankle' or 'sole'): "
                                "the model has no soles");
   }
