@@ -24,7 +24,9 @@ message(STATUS "zmpkit Python module: for ${Python3_EXECUTABLE} (Python ${Python
 
 # The package folder in the build tree: PYTHONPATH=build/release/python imports it.
 set(ZMPKIT_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/zmpkit)
-pybind11_add_module(zmpkit_python MODULE
+# NO_EXTRAS: no -flto and no strip in Release builds (the release preset's type): the module is thin
+# bindings over libzmpkit_core, where the work is, and LTO only made its link serial and slow.
+pybind11_add_module(zmpkit_python MODULE NO_EXTRAS
   src/module.cpp  # the module, ZmpkitError, ZmpkitWarning
   src/arrays.cpp  # numpy views that keep their owner alive
   src/diagnostics.cpp  # Diagnostic; errors raised, warnings to Python's warnings
